@@ -11,10 +11,17 @@
 // Note: MuJoCo's free joint uses qvel = [v_WB_W, w_WB_B]; tests convert.
 #include <Eigen/Geometry>
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace strider::model {
+
+/// Loading error: what() names the URDF file, the link or joint, and what was expected.
+class ModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// One rigid body; its joint connects it to `parent` (-1: the floating base itself).
 struct Body {
@@ -29,7 +36,11 @@ struct Body {
   Eigen::Matrix3d I_com_B;             ///< rotational inertia about the CoM, in this body's frame, kg m^2
 };
 
-/// A named frame rigidly attached to a body (links, joints of locked bodies, contact points).
+/// A named frame rigidly attached to a body: one per URDF link (its link frame),
+/// one per joint (the joint frame = child link frame; on the parent body when the
+/// joint is fixed or locked), one per named collision element (its origin, e.g. the
+/// toe/heel sphere centres) and "<side>_sole" for each "<side>_foot" link (the sole
+/// point directly below the link origin = ankle axis, oriented like the foot).
 struct Frame {
   std::string name;
   int body = 0;
@@ -46,7 +57,7 @@ struct ModelOptions {
   /// body merged into the parent (the controller locks the passive ankles, docs/model.md).
   std::vector<std::string> locked_joints;
   double locked_position_rad = 0.0;
-  std::string root_link = "base";
+  std::string root_link = "base";   ///< must be the URDF's tree root; empty: accept whatever the root is
 };
 
 struct Model {
@@ -60,6 +71,7 @@ struct Model {
   int nq = 7;                          ///< 7 + n_a
   int nv = 6;                          ///< 6 + n_a
   double total_mass = 0.0;             ///< kg
+  std::vector<std::string> locked_joints;  ///< joints merged away (ModelOptions), for the record
 
   int frame_id(const std::string& name) const;   ///< -1 when absent
   int joint_id(const std::string& name) const;   ///< index in q_a, -1 when absent
