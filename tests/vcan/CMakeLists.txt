@@ -1,0 +1,28 @@
+# SocketCAN tests on a real kernel vcan0 inside a qemu VM (scripts/vcan-vm,
+# docs/vcan-vm.md): the build machines' kernel has CONFIG_CAN off. Label vcan.
+# They fail, never skip, when the VM cannot start. ctest does not build: the
+# binaries below and strider-vcan-setup come from the normal build.
+set(STRIDER_VCAN_VM ${PROJECT_SOURCE_DIR}/scripts/vcan-vm)
+
+# Independent smoke test: raw sockets and can-utils only, no strider code.
+add_executable(strider_vcan_smoke vcan_smoke.c)
+set_target_properties(strider_vcan_smoke PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_link_libraries(strider_vcan_smoke PRIVATE strider_warnings)
+add_dependencies(strider_vcan_smoke strider-vcan-setup)
+add_test(NAME vcan_smoke
+  COMMAND ${STRIDER_VCAN_VM} --build-dir ${PROJECT_BINARY_DIR} --name vcan_smoke
+          -- $<TARGET_FILE:strider_vcan_smoke>)
+set_tests_properties(vcan_smoke PROPERTIES LABELS vcan TIMEOUT 400)
+
+# The SocketCAN backend's gtest binary (drivers/, built by the CAN layer).
+if(TARGET test_socketcan)
+  add_test(NAME vcan_socketcan
+    COMMAND ${STRIDER_VCAN_VM} --build-dir ${PROJECT_BINARY_DIR} --name vcan_socketcan
+            --env STRIDER_CAN_IFACE=vcan0
+            -- $<TARGET_FILE:test_socketcan> --gtest_color=no)
+  add_test(NAME vcan_socketcan_small_txq
+    COMMAND ${STRIDER_VCAN_VM} --build-dir ${PROJECT_BINARY_DIR} --name vcan_socketcan_small_txq
+            --txqueuelen 1 --env STRIDER_CAN_IFACE=vcan0 --env STRIDER_CAN_SMALL_TXQ=1
+            -- $<TARGET_FILE:test_socketcan> --gtest_color=no)
+  set_tests_properties(vcan_socketcan vcan_socketcan_small_txq PROPERTIES LABELS vcan TIMEOUT 400)
+endif()
