@@ -26,7 +26,7 @@ actuators:
       bandwidth_Hz: 200.0
       damping_ratio: 0.7
       order: 2
-      underlap: 0.01
+      underlap: 0.002
       laminar_pressure_Pa: 1.0e5
     friction: {viscous_N_s_m: 300.0, coulomb_N: 40.0, coulomb_velocity_m_s: 0.005}
     ideal_time_constant_s: 0.005
@@ -45,7 +45,7 @@ actuators:
       bandwidth_Hz: 200.0
       damping_ratio: 0.7
       order: 2
-      underlap: 0.01
+      underlap: 0.002
       laminar_pressure_Pa: 1.0e5
     friction: &friction_25 {viscous_N_s_m: 400.0, coulomb_N: 60.0, coulomb_velocity_m_s: 0.005}
     ideal_time_constant_s: 0.005
@@ -64,7 +64,7 @@ actuators:
       bandwidth_Hz: 200.0
       damping_ratio: 0.7
       order: 2
-      underlap: 0.01
+      underlap: 0.002
       laminar_pressure_Pa: 1.0e5
     friction: &friction_28 {viscous_N_s_m: 500.0, coulomb_N: 80.0, coulomb_velocity_m_s: 0.005}
     ideal_time_constant_s: 0.005
@@ -111,8 +111,8 @@ sensors:
 
 # ---- hydraulic torque servo law (control/hydraulics/servo_law.h) --------------
 servo_law:
-  kp: 0.25                       # spool per (force error / stall force)
-  ki_per_s: 20.0
+  kp: 0.12                       # spool per (force error / stall force); see docs/plant.md
+  ki_per_s: 20.0                 # integral zero at ki/kp = 170 rad/s
   integrator_limit: 0.2
   flow_compensation: 1.0
   spool_limit: 1.0

@@ -1,0 +1,56 @@
+#include "control/hydraulics/servo_law.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace strider::hydraulics {
+
+HydraulicServoLaw::HydraulicServoLaw(const robot::HydraulicActuatorParams& actuator,
+                                     const robot::ServoLawParams& gains)
+    : act_(actuator),
+      gains_(gains),
+      area_A_m2_(actuator.cylinder.area_A_m2()),
+      area_B_m2_(actuator.cylinder.area_B_m2()),
+      K_(actuator.valve.flow_coefficient()),
+      stall_force_N_(actuator.supply_pressure_Pa * area_A_m2_ - actuator.return_pressure_Pa * area_B_m2_) {}
+
+ServoOutput HydraulicServoLaw::update(const ServoInput& in, double dt_s) {
+  ServoOutput out;
+  const double r_m = act_.linkage.moment_arm_m(in.q_rad);
+  if (!std::isfinite(in.tau_des_Nm) || !std::isfinite(in.q_rad) || !std::isfinite(in.qd_rad_s) ||
+      !std::isfinite(in.p_A_Pa) || !std::isfinite(in.p_B_Pa) || !std::isfinite(dt_s) || dt_s <= 0.0 ||
+      std::abs(r_m) < 1e-4) {
+    out.status = ServoStatus::kBadInput;
+    return out;
+  }
+
+  // Force set-point and measured force: tau = r F.
+  out.force_des_N = in.tau_des_Nm / r_m;
+  out.force_meas_N = in.p_A_Pa * area_A_m2_ - in.p_B_Pa * area_B_m2_;
+  const double e = (out.force_des_N - out.force_meas_N) / stall_force_N_;
+
+  // Flow compensation: spool that passes Q_A = A_A xdot into A and Q_B = A_B xdot out of B
+  // at the present edge drops (orifice equation inverted), averaged over both chambers.
+  const double ps = act_.supply_pressure_Pa, pr = act_.return_pressure_Pa;
+  const double lam = act_.valve.laminar_pressure_Pa;
+  const double v_m_s = r_m * in.qd_rad_s;
+  const double dpA = v_m_s >= 0.0 ? ps - in.p_A_Pa : in.p_A_Pa - pr;
+  const double dpB = v_m_s >= 0.0 ? in.p_B_Pa - pr : ps - in.p_B_Pa;
+  const double xA = area_A_m2_ * v_m_s / (K_ * std::sqrt(std::max(dpA, lam)));
+  const double xB = area_B_m2_ * v_m_s / (K_ * std::sqrt(std::max(dpB, lam)));
+  out.spool_feedforward = gains_.flow_compensation * 0.5 * (xA + xB);
+
+  // PI on the normalised force error; the integrator is frozen while the output
+  // saturates in the direction it would push (anti-windup).
+  const double lim = gains_.spool_limit;
+  const double unsat = gains_.kp * e + integral_ + out.spool_feedforward;
+  const bool pushing_sat = (unsat > lim && e > 0.0) || (unsat < -lim && e < 0.0);
+  if (!pushing_sat)
+    integral_ = std::clamp(integral_ + gains_.ki_per_s * e * dt_s, -gains_.integrator_limit, gains_.integrator_limit);
+  const double cmd = gains_.kp * e + integral_ + out.spool_feedforward;
+  out.spool = std::clamp(cmd, -lim, lim);
+  out.status = std::abs(cmd) > lim ? ServoStatus::kSaturated : ServoStatus::kOk;
+  return out;
+}
+
+}  // namespace strider::hydraulics

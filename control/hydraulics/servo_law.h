@@ -1,0 +1,57 @@
+#pragma once
+// Hydraulic torque servo law for one joint (1 kHz, striderd's servo thread):
+// desired joint torque -> desired piston force (F = tau / r(q)) -> normalised
+// force error from the measured chamber pressures (F = p_A A_A - p_B A_B) through
+// a PI gain, plus piston-velocity flow compensation (the spool opening that feeds
+// Q = A xdot at the present edge pressure drops), saturated to the valve range.
+// Real-time safe: no allocation, no throw; bad input is a status.
+#include "control/robot/robot_config.h"
+
+namespace strider::hydraulics {
+
+enum class ServoStatus {
+  kOk,
+  kSaturated,     ///< spool command clipped at spool_limit (integrator frozen in that direction)
+  kBadInput,      ///< NaN/inf input or a moment arm too small: spool 0 (valve to null), integrator kept
+};
+
+/// Measurements and set-point for one servo period.
+struct ServoInput {
+  double tau_des_Nm = 0.0;   ///< desired joint torque
+  double q_rad = 0.0;        ///< measured joint angle
+  double qd_rad_s = 0.0;     ///< measured joint velocity
+  double p_A_Pa = 0.0;       ///< measured cap-side chamber pressure
+  double p_B_Pa = 0.0;       ///< measured rod-side chamber pressure
+};
+
+/// One servo period's result.
+struct ServoOutput {
+  double spool = 0.0;           ///< valve command, normalised -1..1 (x spool_mA = rated current)
+  double force_des_N = 0.0;     ///< desired piston force
+  double force_meas_N = 0.0;    ///< measured piston force from pressures
+  double spool_feedforward = 0.0;  ///< flow-compensation part of spool
+  ServoStatus status = ServoStatus::kOk;
+};
+
+/// PI force loop with flow compensation. Construct with the joint's actuator and the gains (setup, not RT).
+class HydraulicServoLaw {
+ public:
+  HydraulicServoLaw(const robot::HydraulicActuatorParams& actuator, const robot::ServoLawParams& gains);
+
+  /// Clears the integrator (e.g. on activate). Real-time safe.
+  void reset() { integral_ = 0.0; }
+
+  /// One period of length dt_s. Real-time safe.
+  ServoOutput update(const ServoInput& in, double dt_s);
+
+  /// Piston force at full opening against a blocked load (p_s A_A - p_r A_B), N: the error normaliser.
+  double stall_force_N() const { return stall_force_N_; }
+
+ private:
+  robot::HydraulicActuatorParams act_;
+  robot::ServoLawParams gains_;
+  double area_A_m2_, area_B_m2_, K_, stall_force_N_;
+  double integral_ = 0.0;
+};
+
+}  // namespace strider::hydraulics

@@ -1,0 +1,120 @@
+// Hydraulic servo law in closed loop with the plant's actuator model at 1 kHz:
+// torque steps on a blocked and on a moving joint; saturation and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "control/hydraulics/servo_law.h"
+#include "control/robot/load_robot_config.h"
+#include "sim_plant/hydraulics/hydraulic_actuator.h"
+#include "tests/support/alloc_counter.h"
+#include "tests/support/test_paths.h"
+
+namespace strider::hydraulics {
+namespace {
+
+const robot::RobotConfig& config() {
+  static const robot::RobotConfig cfg = robot::load_robot_config(test::source_path("config/robot/strider.yaml"));
+  return cfg;
+}
+
+struct LoopResult {
+  double settle_s = -1.0;       ///< last time |tau - tau_des| exceeded the band
+  double final_error_Nm = 0.0;
+  double max_abs_error_after_settle_Nm = 0.0;
+  double rms_error_last_half_Nm = 0.0;   ///< over the second half of the run
+};
+
+// 1 kHz loop: servo reads the actuator's exact pressures and the joint state, the
+// actuator integrates the next 1 ms. The joint follows q(t) (blocked: constant).
+template <class Motion>
+LoopResult run_loop(int joint, double tau_des_Nm, double band_Nm, double duration_s, Motion motion,
+                    robot::ServoLawParams gains = config().servo_law) {
+  const auto& act = config().actuators[joint];
+  HydraulicServoLaw law(act, gains);
+  plant::HydraulicActuator plant(act);
+  const double dt = 1e-3;
+  LoopResult res;
+  double tau = 0.0;
+  const int n = static_cast<int>(duration_s / dt);
+  double errs[4096];
+  for (int i = 0; i < n; ++i) {
+    const double t = i * dt;
+    const auto [q, qd] = motion(t);
+    const auto out = law.update({tau_des_Nm, q, qd, plant.state().p_A_Pa, plant.state().p_B_Pa}, dt);
+    tau = plant.step(out.spool, q, qd, dt);
+    errs[i] = tau - tau_des_Nm;
+    if (std::abs(errs[i]) > band_Nm) res.settle_s = t + dt;
+  }
+  res.final_error_Nm = errs[n - 1];
+  for (int i = static_cast<int>(res.settle_s / dt); i < n; ++i)
+    res.max_abs_error_after_settle_Nm = std::max(res.max_abs_error_after_settle_Nm, std::abs(errs[i]));
+  for (int i = n / 2; i < n; ++i) res.rms_error_last_half_Nm += errs[i] * errs[i] / (n - n / 2);
+  res.rms_error_last_half_Nm = std::sqrt(res.rms_error_last_half_Nm);
+  return res;
+}
+
+// Band: 2 % of the step - the usual settling criterion. kSettle = 40 ms: the 1 kHz hold
+// (0.5 ms) and the 200 Hz spool (~1.1 ms lag) limit the force-loop crossover to ~150 rad/s,
+// so 2 % settling takes ~4-5 time constants (~30 ms); docs/plant.md has the step figures.
+TEST(ServoLaw, BlockedKneeTorqueStepSettles) {
+  for (const double step : {150.0, -150.0}) {
+    const auto r = run_loop(3, step, 3.0, 0.2, [](double) { return std::pair{1.0, 0.0}; });
+    EXPECT_GE(r.settle_s, 0.0);
+    EXPECT_LT(r.settle_s, 0.040) << "step " << step;  // see kSettle
+    EXPECT_LT(std::abs(r.final_error_Nm), 0.5);        // integrator removes leakage error
+  }
+}
+
+TEST(ServoLaw, BlockedHipYawAndRollSettle) {
+  for (const int j : {0, 1}) {
+    const auto r = run_loop(j, 50.0, 1.0, 0.2, [](double) { return std::pair{0.1, 0.0}; });
+    EXPECT_LT(r.settle_s, 0.040) << config().actuators[j].joint;
+  }
+}
+
+// Moving load: the knee swings q = 1 + 0.5 sin(6 t) (3 rad/s peak) while holding
+// 100 N m. Flow compensation supplies the A xdot flow; the residual error is what the
+// force loop must correct (friction, compressibility, 1 ms hold).
+TEST(ServoLaw, MovingKneeTracksTorqueAndFlowCompensationHelps) {
+  auto motion = [](double t) { return std::pair{1.0 + 0.5 * std::sin(6.0 * t), 3.0 * std::cos(6.0 * t)}; };
+  const auto with = run_loop(3, 100.0, 10.0, 1.0, motion);
+  auto gains = config().servo_law;
+  gains.flow_compensation = 0.0;
+  const auto without = run_loop(3, 100.0, 10.0, 1.0, motion, gains);
+  // Friction alone is up to 80 N + 500 N s/m * 0.15 m/s ~ 155 N ~ 7 N m at the joint,
+  // uncompensated by the law; 10 N m (10 %) band after a 50 ms transient.
+  EXPECT_LT(with.settle_s, 0.05);
+  EXPECT_LT(with.max_abs_error_after_settle_Nm, 10.0);
+  EXPECT_GT(without.rms_error_last_half_Nm, 1.5 * with.rms_error_last_half_Nm)
+      << without.rms_error_last_half_Nm << " vs " << with.rms_error_last_half_Nm;
+}
+
+TEST(ServoLaw, SaturatesAtSpoolLimit) {
+  const auto& act = config().actuators[3];
+  HydraulicServoLaw law(act, config().servo_law);
+  const double mid = 0.5 * (act.supply_pressure_Pa + act.return_pressure_Pa);
+  const auto out = law.update({1e5, 1.0, 0.0, mid, mid}, 1e-3);
+  EXPECT_EQ(out.status, ServoStatus::kSaturated);
+  EXPECT_DOUBLE_EQ(out.spool, config().servo_law.spool_limit);
+}
+
+TEST(ServoLaw, BadInputGivesNullSpool) {
+  HydraulicServoLaw law(config().actuators[3], config().servo_law);
+  const auto out = law.update({std::numeric_limits<double>::quiet_NaN(), 1.0, 0.0, 1e7, 1e7}, 1e-3);
+  EXPECT_EQ(out.status, ServoStatus::kBadInput);
+  EXPECT_EQ(out.spool, 0.0);
+}
+
+TEST(ServoLaw, UpdateDoesNotAllocate) {
+  HydraulicServoLaw law(config().actuators[3], config().servo_law);
+  test::AllocationGuard guard;
+  double s = 0.0;
+  for (int i = 0; i < 100; ++i) s += law.update({50.0, 1.0, 0.5, 1e7, 1e7}, 1e-3).spool;
+  EXPECT_EQ(guard.count(), 0u);
+  EXPECT_TRUE(std::isfinite(s));
+}
+
+}  // namespace
+}  // namespace strider::hydraulics

@@ -1,0 +1,2 @@
+strider_add_test(NAME test_hydraulic_actuator SOURCES test_hydraulic_actuator.cc
+  LIBS strider_plant_hydraulics strider_robot_config LABELS unit plant)
