@@ -35,9 +35,10 @@ TEST(HydraulicActuator, BlockedPistonInsideUnderlapSettlesToBridge) {
   const double wi = (u + x) * (u + x), wo = (u - x) * (u - x);
   const double pA = (wi * ps + wo * pr) / (wi + wo);
   const double pB = (wo * ps + wi * pr) / (wi + wo);
-  const auto a = blocked(p, x, 0.5);
+  const auto a = blocked(p, x, 3.0);
   // Both edge drops are > 1 MPa, far above the 0.1 MPa laminar band, so the
-  // regularisation is inactive; 1 kPa (5e-5 of supply) is the integration residue after 0.5 s.
+  // regularisation is inactive; 1 kPa (5e-5 of supply) is the residue of the exponential
+  // approach after 3 s (the null flow gain with a 0.2 % underlap is small).
   EXPECT_NEAR(a.state().p_A_Pa, pA, 1e3);
   EXPECT_NEAR(a.state().p_B_Pa, pB, 1e3);
 }
@@ -46,7 +47,7 @@ TEST(HydraulicActuator, NullSpoolHoldsMidPressure) {
   const auto p = knee();
   HydraulicActuator a(p);
   a.reset(p.supply_pressure_Pa, p.return_pressure_Pa);  // start far from the bridge point
-  for (int i = 0; i < 500; ++i) a.step_piston(0.0, 0.02, 0.0, 1e-3);
+  for (int i = 0; i < 3000; ++i) a.step_piston(0.0, 0.02, 0.0, 1e-3);
   const double mid = 0.5 * (p.supply_pressure_Pa + p.return_pressure_Pa);
   EXPECT_NEAR(a.state().p_A_Pa, mid, 1e3);  // symmetric bridge; same 1 kPa residue as above
   EXPECT_NEAR(a.state().p_B_Pa, mid, 1e3);
