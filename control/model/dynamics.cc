@@ -51,7 +51,7 @@ void crba(const Model& model, Data& data) {
   Eigen::MatrixXd& M = data.M;
   M.setZero();
   // Base block: the whole robot's composite inertia about p_WB.
-  M.block<3, 3>(0, 0) = data.I_sub[0];
+  M.block<3, 3>(0, 0) = 0.5 * (data.I_sub[0] + data.I_sub[0].transpose());  // exactly symmetric
   M.block<3, 3>(3, 3) = data.m_sub[0] * Eigen::Matrix3d::Identity();
   const Eigen::Vector3d& mc = data.mc_sub[0];
   Eigen::Matrix3d mc_x;
