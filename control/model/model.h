@@ -77,9 +77,17 @@ struct Model {
   int joint_id(const std::string& name) const;   ///< index in q_a, -1 when absent
 };
 
-/// Load `urdf_path` with urdfdom. Throws ModelError (what() names the file, the
-/// link/joint and what was expected) on a missing file, bad XML, non-revolute
-/// joint, missing/invalid inertial, or an unknown locked joint.
+/// Load `urdf_path` with urdfdom (set-up only: allocates, throws). Base = the root
+/// link (floating); revolute/continuous joints become bodies in depth-first order
+/// (children by joint name); fixed and locked joints merge the child subtree into
+/// the parent (mass, CoM, parallel-axis inertia) and re-attach its frames.
+/// The controller model is load_model(urdf, {{"l_ankle_pitch", "r_ankle_pitch"}}):
+/// n_a = 8, contact wrench f_c = [tau_yaw, f_x, f_y, f_z] at frame "<side>_ankle_pitch"
+/// (see contact_jacobian and docs/model.md for what this neglects).
+/// Throws ModelError (what() names the file, the link/joint and what was expected)
+/// on a missing file, bad XML (urdfdom's reason included), missing/non-positive mass,
+/// non-positive-definite inertia, non-revolute/fixed joint, unknown locked joint,
+/// or a root link other than ModelOptions::root_link.
 Model load_model(const std::string& urdf_path, const ModelOptions& options = {});
 
 }  // namespace strider::model
