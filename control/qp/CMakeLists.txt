@@ -3,6 +3,7 @@ add_library(strider_qp STATIC
   pivoted_qr.cc
   dual_active_set.cc
   dense_qp.cc
+  hierarchical_qp.cc
 )
 target_include_directories(strider_qp PUBLIC ${STRIDER_INCLUDE_ROOT})
 target_link_libraries(strider_qp PUBLIC Eigen3::Eigen PRIVATE strider_warnings)

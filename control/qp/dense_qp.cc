@@ -15,9 +15,9 @@ namespace strider::qp {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Proximal refinement stops once a pass moves the reduced solution by less than this
-// fraction of its size: the stationarity error left is then rho * 1e-4 * |w| (docs/qp.md).
-constexpr double kRefinementStep = 1e-4;
+// Proximal refinement stops once the stationarity error the Tikhonov term leaves,
+// rho * |w_k - w_{k-1}|_inf, is below this fraction of max(1, |g_r|_inf, max|H_ii| |w|_inf).
+constexpr double kRefinementTol = 1e-12;
 
 bool no_nan(const Eigen::Ref<const Eigen::VectorXd>& v) { return !v.hasNaN(); }
 }  // namespace
@@ -232,13 +232,18 @@ void DenseQp::Workspace::solve() {
     }
     const double step = (das.w() - w_c).cwiseAbs().maxCoeff();
     w_c = das.w();
-    if (rho == 0.0 || step <= kRefinementStep * std::max(1.0, w_c.cwiseAbs().maxCoeff())) {
+    const double scale = std::max({1.0, g_red.cwiseAbs().maxCoeff(), hmax * w_c.cwiseAbs().maxCoeff()});
+    if (rho * step <= kRefinementTol * scale) {
       result.status = QpStatus::kSolved;
       break;
     }
   }
-  x.head(n) = x0.head(n);
-  x.head(n).noalias() += Z * das.w();
+  if (identity_z) {
+    x.head(n) = das.w();
+  } else {
+    x.head(n) = x0.head(n);
+    x.head(n).noalias() += Z * das.w();
+  }
   if (result.status != QpStatus::kSolved) return;
 
   // 6. Multipliers (z > 0 at an upper limit) and the warm-start record.

@@ -156,7 +156,7 @@ void DualActiveSet::drop(int k) {
 }
 
 bool DualActiveSet::push_active(int i, int side) {
-  if (q_ >= n_ || state_(i) != 0) return false;
+  if (q_ >= n_ || state_(i) != 0 || !std::isfinite(limit(i, side))) return false;
   normal(i, side, np_.head(n_));
   d_.head(n_).noalias() = J_.topLeftCorner(n_, n_).transpose() * np_.head(n_);
   const double outside = d_.segment(q_, n_ - q_).norm();

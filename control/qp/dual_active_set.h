@@ -29,7 +29,8 @@ class DualActiveSet {
   /// Clear the active set (keeps the factor of G).
   void clear_active();
   /// Try to put row i on the given side (+1 lower, -1 upper) into the active set (warm start).
-  /// Skipped (returns false) if already active or linearly dependent on the active rows.
+  /// Skipped (returns false) if already active, that limit is infinite, or the row is linearly
+  /// dependent on the active rows.
   bool push_active(int i, int side);
 
   /// Solve for the linear term a (n), starting from the current active set: the minimiser on

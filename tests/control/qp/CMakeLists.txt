@@ -1,0 +1,4 @@
+strider_add_test(NAME test_dense_qp
+  SOURCES test_dense_qp.cc malloc_probe.cc
+  LIBS strider_qp
+  LABELS unit qp)
