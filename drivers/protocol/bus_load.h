@@ -1,29 +1,16 @@
 #pragma once
 // Worst-case CAN / CAN FD frame durations (bit stuffing included) and the bus load of
 // the strider schedule, computed from frame_table.h and the CAN map. Not real-time
-// (setup, tests, docs). The same frame_bits() drives the virtual bus's bitrate emulation.
+// (setup, tests, docs). Frame durations come from can::frame_bits(), the same model the
+// virtual bus's bitrate emulation uses.
 #include <string>
 #include <vector>
 
+#include "drivers/can/frame_timing.h"
 #include "drivers/protocol/can_map.h"
 #include "drivers/protocol/frame_table.h"
 
 namespace strider::protocol {
-
-/// Worst-case bit counts of one frame, split by the rate they are sent at.
-struct FrameBits {
-  double nominal_bits;  ///< arbitration / control / ACK / EOF / intermission at the nominal bitrate
-  double data_bits;     ///< FD data phase (BRS) at the data bitrate; 0 for classic frames
-};
-
-/// Worst-case bits of a standard-ID (11-bit) data frame with len payload bytes, including
-/// stuff bits (classic: floor((34 + 8n - 1) / 4) over the stuffed region, ISO 11898-1;
-/// FD: dynamic stuffing up to the CRC, fixed stuff bits in the CRC field) and the 3-bit
-/// intermission. For FD with brs=false every bit is nominal.
-FrameBits frame_bits(bool fd, bool brs, unsigned len, bool extended_id = false);
-
-/// Frame duration in seconds at the given bitrates (bit/s).
-double frame_time_s(const FrameBits& b, double bitrate, double dbitrate);
 
 /// One row of a bus-load report.
 struct BusLoadItem {
