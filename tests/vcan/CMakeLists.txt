@@ -12,9 +12,16 @@ add_dependencies(strider_vcan_smoke strider-vcan-setup)
 add_test(NAME vcan_smoke
   COMMAND ${STRIDER_VCAN_VM} --build-dir ${PROJECT_BINARY_DIR} --name vcan_smoke
           -- $<TARGET_FILE:strider_vcan_smoke>)
-set_tests_properties(vcan_smoke PROPERTIES LABELS vcan TIMEOUT 400)
+# The same on a slow bus: one-frame queue drained at 1000 frames/s, where a
+# write flood must get ENOBUFS (the set-up vcan_socketcan_small_txq relies on).
+add_test(NAME vcan_smoke_small_txq
+  COMMAND ${STRIDER_VCAN_VM} --build-dir ${PROJECT_BINARY_DIR} --name vcan_smoke_small_txq
+          --txqueuelen 1 --tx-rate 1000 --env STRIDER_VCAN_EXPECT_ENOBUFS=1
+          -- $<TARGET_FILE:strider_vcan_smoke>)
+set_tests_properties(vcan_smoke vcan_smoke_small_txq PROPERTIES LABELS vcan TIMEOUT 400)
 
-# The SocketCAN backend's gtest binary (drivers/, built by the CAN layer).
+# The SocketCAN backend's gtest binary (built by the CAN layer). The small-txq
+# run needs --tx-rate: vcan itself sends instantly, so its queue never fills.
 if(TARGET test_socketcan)
   add_test(NAME vcan_socketcan
     COMMAND ${STRIDER_VCAN_VM} --build-dir ${PROJECT_BINARY_DIR} --name vcan_socketcan
@@ -22,7 +29,7 @@ if(TARGET test_socketcan)
             -- $<TARGET_FILE:test_socketcan> --gtest_color=no)
   add_test(NAME vcan_socketcan_small_txq
     COMMAND ${STRIDER_VCAN_VM} --build-dir ${PROJECT_BINARY_DIR} --name vcan_socketcan_small_txq
-            --txqueuelen 1 --env STRIDER_CAN_IFACE=vcan0 --env STRIDER_CAN_SMALL_TXQ=1
+            --txqueuelen 1 --tx-rate 1000 --env STRIDER_CAN_IFACE=vcan0 --env STRIDER_CAN_SMALL_TXQ=1
             -- $<TARGET_FILE:test_socketcan> --gtest_color=no)
   set_tests_properties(vcan_socketcan vcan_socketcan_small_txq PROPERTIES LABELS vcan TIMEOUT 400)
 endif()

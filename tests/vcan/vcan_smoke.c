@@ -9,11 +9,15 @@
  *      drops a frame that does not match it;
  *   2. the interface is CAN FD capable (MTU 72) and a 64-byte FD frame passes;
  *   3. cansend (can-utils) -> raw socket, classic and FD;
- *   4. raw socket -> candump (can-utils).
+ *   4. raw socket -> candump (can-utils);
+ *   5. with STRIDER_VCAN_EXPECT_ENOBUFS=1 (run under scripts/vcan-vm
+ *      --txqueuelen 1 --tx-rate F): a write flood on a non-blocking socket
+ *      gets ENOBUFS, and once the queue has drained, writes succeed again.
  * Exit status 0 when all pass, 1 otherwise (each failure printed).
  */
 #define _GNU_SOURCE
 #include <errno.h>
+#include <fcntl.h>
 #include <linux/can.h>
 #include <linux/can/raw.h>
 #include <net/if.h>
@@ -220,6 +224,31 @@ static void check_raw_to_candump(void) {
   printf("raw socket -> candump: %s\n", g_failures > before ? "FAILED" : "ok");
 }
 
+static void check_enobufs_on_full_queue(void) {
+  int before = g_failures;
+  int tx = open_raw(0);
+  CHECK(fcntl(tx, F_SETFL, fcntl(tx, F_GETFL) | O_NONBLOCK) == 0, "O_NONBLOCK: %s", strerror(errno));
+  /* 10 000 back-to-back writes take a few ms even under TCG, far faster than
+   * a tx-rate of ~1000 frames/s drains a one-frame queue. */
+  struct can_frame frame = {.can_id = 0x7F0, .can_dlc = 8};
+  int sent = 0, enobufs = 0, other = 0;
+  for (int i = 0; i < 10000; ++i) {
+    if (write(tx, &frame, sizeof(frame)) == (ssize_t)sizeof(frame)) ++sent;
+    else if (errno == ENOBUFS) ++enobufs;
+    else ++other;
+  }
+  CHECK(enobufs > 0, "no ENOBUFS in 10000 writes (%d sent, %d other errors)", sent, other);
+  CHECK(other == 0, "%d writes failed with errors other than ENOBUFS", other);
+  /* A one-frame queue at >= 100 frames/s is empty again after 0.5 s. */
+  struct timespec pause = {.tv_sec = 0, .tv_nsec = 500000000L};
+  nanosleep(&pause, NULL);
+  CHECK(write(tx, &frame, sizeof(frame)) == (ssize_t)sizeof(frame), "write after drain: %s",
+        strerror(errno));
+  close(tx);
+  printf("full tx queue -> ENOBUFS (%d of 10000 writes), then drains: %s\n", enobufs,
+         g_failures > before ? "FAILED" : "ok");
+}
+
 int main(void) {
   const char *env = getenv("STRIDER_CAN_IFACE");
   if (env != NULL && *env != '\0') g_iface = env;
@@ -228,6 +257,8 @@ int main(void) {
   check_fd_frame();
   check_cansend_to_raw();
   check_raw_to_candump();
+  const char *expect_enobufs = getenv("STRIDER_VCAN_EXPECT_ENOBUFS");
+  if (expect_enobufs != NULL && strcmp(expect_enobufs, "1") == 0) check_enobufs_on_full_queue();
   printf("vcan_smoke: %s (%d failure%s)\n", g_failures ? "FAILED" : "PASSED", g_failures,
          g_failures == 1 ? "" : "s");
   return g_failures ? 1 : 0;
