@@ -125,7 +125,8 @@ const HqpResult& HierarchicalQp::solve() {
       qp.resize(nz, 0, rows_in);
       QpProblem& p = qp.problem();
       for (int j = 0; j < nz; ++j) p.H.col(j).noalias() = AZ.transpose() * AZ.col(j);
-      p.g.noalias() = -(AZ.transpose() * r);
+      p.g.noalias() = AZ.transpose() * r;
+      p.g = -p.g;  // (a product inside an expression would be evaluated into a heap temporary)
       // Shared inequalities (eq. 31c-d) in w: l - C x <= C Z w <= u - C x, bounds likewise.
       auto cx = cx_.head(n_in_);
       cx.noalias() = c.C * x_.head(n);
@@ -168,7 +169,8 @@ const HqpResult& HierarchicalQp::solve() {
   }
   for (int i = 0; i < levels_; ++i) {
     auto r = r_.head(rows_(i));
-    r = level_[i].A * x_.head(n) - level_[i].b;
+    r = -level_[i].b;
+    r.noalias() += level_[i].A * x_.head(n);
     result_.residual_norm(i) = r.norm();
   }
   result_.solve_time_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
