@@ -30,24 +30,16 @@ double SensorSuite::pressure(double p_Pa) {
   return std::round(v / s.resolution_Pa) * s.resolution_Pa;
 }
 
-SensorSuite::Encoders SensorSuite::sample_encoders(const TrueSignals& s) {
-  Encoders e;
-  for (int i = 0; i < kNumHydraulic; ++i) {
-    e.q[i] = quantise(s.q_rad[i], spec_.joint_encoder.counts_per_rev);
-    e.qd[i] = (e.q[i] - last_enc_.q[i]) / enc_.period_s();
+template <std::size_t N>
+SensorSuite::EncoderSet<N> SensorSuite::sample_encoder_set(const std::array<double, N>& q_true, EncoderSet<N>& last,
+                                                           double counts_per_rev, double period_s) const {
+  EncoderSet<N> e;
+  for (std::size_t i = 0; i < N; ++i) {
+    e.q[i] = quantise(q_true[i], counts_per_rev);
+    e.qd[i] = (e.q[i] - last.q[i]) / period_s;
   }
-  last_enc_ = e;
+  last = e;
   return e;
-}
-
-SensorSuite::Ankles SensorSuite::sample_ankles(const TrueSignals& s) {
-  Ankles a;
-  for (int i = 0; i < kNumAnkles; ++i) {
-    a.q[i] = quantise(s.ankle_q_rad[i], spec_.ankle_encoder.counts_per_rev);
-    a.qd[i] = (a.q[i] - last_ankle_.q[i]) / ankle_.period_s();
-  }
-  last_ankle_ = a;
-  return a;
 }
 
 SensorSuite::Pressures SensorSuite::sample_pressures(const TrueSignals& s) {
@@ -85,17 +77,16 @@ void SensorSuite::reset(const TrueSignals& s, double t_s) {
   }
   // Robot at rest before t_s: previous encoder sample = present one (zero velocity),
   // every channel primed so readings are valid before the first latency elapses.
-  for (int i = 0; i < kNumHydraulic; ++i) last_enc_.q[i] = quantise(s.q_rad[i], spec_.joint_encoder.counts_per_rev);
-  for (int i = 0; i < kNumAnkles; ++i)
-    last_ankle_.q[i] = quantise(s.ankle_q_rad[i], spec_.ankle_encoder.counts_per_rev);
+  sample_encoder_set(s.q_rad, last_enc_, spec_.joint_encoder.counts_per_rev, enc_.period_s());
+  sample_encoder_set(s.ankle_q_rad, last_ankle_, spec_.ankle_encoder.counts_per_rev, ankle_.period_s());
   enc_.reset(t_s);
   ankle_.reset(t_s);
   pres_.reset(t_s);
   gyro_.reset(t_s);
   accel_.reset(t_s);
   orient_.reset(t_s);
-  enc_.prime(t_s, sample_encoders(s));
-  ankle_.prime(t_s, sample_ankles(s));
+  enc_.prime(t_s, sample_encoder_set(s.q_rad, last_enc_, spec_.joint_encoder.counts_per_rev, enc_.period_s()));
+  ankle_.prime(t_s, sample_encoder_set(s.ankle_q_rad, last_ankle_, spec_.ankle_encoder.counts_per_rev, ankle_.period_s()));
   pres_.prime(t_s, sample_pressures(s));
   gyro_.prime(t_s, s.w_WB_B + gyro_bias_ + white(spec_.imu.gyro));
   accel_.prime(t_s, s.f_B + accel_bias_ + white(spec_.imu.accel));
@@ -105,8 +96,10 @@ void SensorSuite::reset(const TrueSignals& s, double t_s) {
 
 void SensorSuite::update(const TrueSignals& s, double t_s) {
   // Sample whatever is due, then release what has waited out its latency.
-  if (enc_.due(t_s)) enc_.push(t_s, sample_encoders(s));
-  if (ankle_.due(t_s)) ankle_.push(t_s, sample_ankles(s));
+  if (enc_.due(t_s))
+    enc_.push(t_s, sample_encoder_set(s.q_rad, last_enc_, spec_.joint_encoder.counts_per_rev, enc_.period_s()));
+  if (ankle_.due(t_s))
+    ankle_.push(t_s, sample_encoder_set(s.ankle_q_rad, last_ankle_, spec_.ankle_encoder.counts_per_rev, ankle_.period_s()));
   if (pres_.due(t_s)) pres_.push(t_s, sample_pressures(s));
   if (gyro_.due(t_s)) gyro_.push(t_s, s.w_WB_B + gyro_bias_ + white(spec_.imu.gyro));
   if (accel_.due(t_s)) accel_.push(t_s, s.f_B + accel_bias_ + white(spec_.imu.accel));

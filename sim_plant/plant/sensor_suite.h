@@ -39,18 +39,20 @@ class SensorSuite {
   const Eigen::Vector3d& accel_bias() const { return accel_bias_; }
 
  private:
-  struct Encoders {
-    std::array<double, kNumHydraulic> q{}, qd{};
+  template <std::size_t N>
+  struct EncoderSet {
+    std::array<double, N> q{}, qd{};
   };
-  struct Ankles {
-    std::array<double, kNumAnkles> q{}, qd{};
-  };
+  using Encoders = EncoderSet<kNumHydraulic>;
+  using Ankles = EncoderSet<kNumAnkles>;
   struct Pressures {
     std::array<double, kNumHydraulic> pA{}, pB{};
   };
   double gauss(double std);
-  Encoders sample_encoders(const TrueSignals& s);
-  Ankles sample_ankles(const TrueSignals& s);
+  /// Quantise `q_true`, difference against `last` over `period_s`, update `last`.
+  template <std::size_t N>
+  EncoderSet<N> sample_encoder_set(const std::array<double, N>& q_true, EncoderSet<N>& last,
+                                   double counts_per_rev, double period_s) const;
   Pressures sample_pressures(const TrueSignals& s);
   Eigen::Vector3d white(const robot::ImuChannelSpec& c);
   Eigen::Quaterniond sample_orientation(const TrueSignals& s, double t_s);
