@@ -22,6 +22,8 @@ set_tests_properties(vcan_smoke vcan_smoke_small_txq PROPERTIES LABELS vcan TIME
 
 # The SocketCAN backend's gtest binary (built by the CAN layer). The small-txq
 # run needs --tx-rate: vcan itself sends instantly, so its queue never fills.
+# On that one-frame, 1000 frames/s queue any burst overflows by design, so it
+# runs only the ENOBUFS case; the full run above covers everything else.
 if(TARGET test_socketcan)
   add_test(NAME vcan_socketcan
     COMMAND ${STRIDER_VCAN_VM} --build-dir ${PROJECT_BINARY_DIR} --name vcan_socketcan
@@ -30,6 +32,7 @@ if(TARGET test_socketcan)
   add_test(NAME vcan_socketcan_small_txq
     COMMAND ${STRIDER_VCAN_VM} --build-dir ${PROJECT_BINARY_DIR} --name vcan_socketcan_small_txq
             --txqueuelen 1 --tx-rate 1000 --env STRIDER_CAN_IFACE=vcan0 --env STRIDER_CAN_SMALL_TXQ=1
-            -- $<TARGET_FILE:test_socketcan> --gtest_color=no)
+            -- $<TARGET_FILE:test_socketcan> --gtest_color=no
+               --gtest_filter=SocketCan.NoBufferIsCountedAndNotFatal)
   set_tests_properties(vcan_socketcan vcan_socketcan_small_txq PROPERTIES LABELS vcan TIMEOUT 400)
 endif()
