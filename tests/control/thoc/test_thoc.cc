@@ -1,0 +1,185 @@
+// THOC (paper eq. 19-32) on the controller model of config/robot/strider.urdf.
+// Independent truths: the model's own RNEA for the whole-body dynamics (eq. 9),
+// the cone definition (eq. 14) evaluated directly, and the torque limits.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "control/model/algorithms.h"
+#include <algorithm>
+#include "control/thoc/thoc.h"
+#include "tests/support/alloc_counter.h"
+#include "tests/support/test_paths.h"
+
+namespace strider::thoc {
+namespace {
+
+model::Model controller_model() {
+  model::ModelOptions opt;
+  opt.locked_joints = {"l_ankle_pitch", "r_ankle_pitch"};
+  return model::load_model(test::source_path("config/robot/strider.urdf"), opt);
+}
+
+// Standing pose: knees bent, base 0.75 m; small random perturbation of the
+// joints and velocities so no test depends on a symmetric special case.
+void standing_state(const model::Model& m, std::mt19937& rng, Eigen::VectorXd& q, Eigen::VectorXd& u,
+                    double perturb) {
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  q.setZero(m.nq);
+  u.setZero(m.nv);
+  q[2] = 0.75;
+  q[3] = 1.0;  // identity quaternion (w first)
+  for (const char* side : {"l_", "r_"}) {
+    q[7 + m.joint_id(std::string(side) + "hip_pitch")] = -0.64;
+    q[7 + m.joint_id(std::string(side) + "knee")] = 1.28;
+  }
+  for (int i = 0; i < m.n_a; ++i) q[7 + i] += perturb * 0.1 * U(rng);
+  for (int i = 0; i < m.nv; ++i) u[i] = perturb * 0.5 * U(rng);
+}
+
+class ThocTest : public ::testing::Test {
+ protected:
+  ThocTest() : model(controller_model()), data(model), thoc(model, ThocSettings{}) {}
+  model::Model model;
+  model::Data data;
+  Thoc thoc;
+  std::mt19937 rng{7};
+
+  ThocInput input(std::array<bool, 2> stance) {
+    ThocInput in;
+    in.stance = stance;
+    const int ns = (stance[0] ? 1 : 0) + (stance[1] ? 1 : 0);
+    for (int f = 0; f < 2; ++f)
+      if (stance[f]) in.f_mpc[4 * f + 3] = model.total_mass * 9.81 / ns;
+    in.base.z_des_m = 0.75;
+    for (int f = 0; f < 2; ++f) {
+      const Eigen::Isometry3d X = model::frame_pose(model, data, model.frame_id(f ? "r_ankle_pitch" : "l_ankle_pitch"));
+      in.swing[f].p_W_des = X.translation() + Eigen::Vector3d(0.05, 0.0, 0.03);
+    }
+    return in;
+  }
+
+  // Eq. 9 with the model's RNEA: M udot + h - S' tau - J_c' f  (nv).
+  Eigen::VectorXd dynamics_residual(const ThocOutput& out) {
+    model::rnea(model, data, out.udot);
+    Eigen::VectorXd r = data.tau;
+    r.tail(model.n_a) -= out.tau_Nm;
+    Eigen::MatrixXd Jc(4, model.nv);
+    for (int f = 0; f < 2; ++f) {
+      model::contact_jacobian(model, data, model.frame_id(f ? "r_ankle_pitch" : "l_ankle_pitch"), Jc);
+      r -= Jc.transpose() * out.f_total.segment<4>(4 * f);
+    }
+    return r;
+  }
+};
+
+TEST_F(ThocTest, SatisfiesWholeBodyDynamicsAndEq32) {
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd q, u;
+    standing_state(model, rng, q, u, 1.0);
+    model::compute_all(model, data, q, u);
+    const std::array<bool, 2> stance = {trial % 3 != 1, trial % 3 != 2};
+    const ThocOutput& out = thoc.update(data, input(stance));
+    ASSERT_EQ(out.status, ThocStatus::kOk) << "trial " << trial;
+    // Level 1 is an exact equality and eq. 32 closes the actuated rows, so the
+    // full eq. 9 holds to solver precision (forces ~ 450 N, M ~ 1: 1e-6 N absolute).
+    EXPECT_LT(dynamics_residual(out).lpNorm<Eigen::Infinity>(), 1e-6) << "trial " << trial;
+    EXPECT_LT(out.level_residual[0], 1e-6);
+    // Swing feet carry no force (gait, eq. 15).
+    for (int f = 0; f < 2; ++f)
+      if (!stance[f]) {
+        EXPECT_LT(out.f_total.segment<4>(4 * f).norm(), 1e-8);
+      }
+  }
+}
+
+TEST_F(ThocTest, RespectsTorqueLimitsAndFrictionCone) {
+  const ThocSettings& s = thoc.settings();
+  // Eq. 14a-c written out directly (independent of the solver's row builder).
+  auto cone_violation = [&](const Eigen::Vector4d& w) {
+    const double tz = w[0], fx = w[1], fy = w[2], fz = w[3], mf = s.mu * fz;
+    double v = std::max({s.fz_min_N - fz, fz - s.fz_max_N, std::abs(fx) - mf, std::abs(fy) - mf,
+                         std::abs(tz / s.l_toe_m + fy) - mf, std::abs(-tz / s.l_heel_m + fy) - mf});
+    return std::max(v, 0.0);
+  };
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd q, u;
+    standing_state(model, rng, q, u, 1.0);
+    model::compute_all(model, data, q, u);
+    ThocInput in = input({true, trial % 2 == 0});
+    // An MPC force that violates the cone (large lateral force): delta_f must fix it.
+    in.f_mpc[2] = 0.9 * in.f_mpc[3];
+    in.base.z_des_m = 0.80;  // demanding height task
+    const ThocOutput& out = thoc.update(data, in);
+    ASSERT_EQ(out.status, ThocStatus::kOk) << "trial " << trial << " failed level " << out.failed_level;
+    for (int i = 0; i < model.n_a; ++i)
+      EXPECT_LE(std::abs(out.tau_Nm[i]), model.limits.tau_max_Nm[i] + 1e-6) << model.joint_names[i];
+    for (int f = 0; f < 2; ++f)
+      if (in.stance[f]) {
+        EXPECT_LT(cone_violation(out.f_total.segment<4>(4 * f)), 1e-6);
+      }
+  }
+}
+
+TEST_F(ThocTest, DoubleStanceTracksBaseTaskExactly) {
+  // In double support at rest the base posture/height task (4 rows) is
+  // achievable with the 12 contact constraints' remaining freedom: its
+  // residual must vanish, and the no-slip level too.
+  Eigen::VectorXd q, u;
+  standing_state(model, rng, q, u, 0.0);
+  model::compute_all(model, data, q, u);
+  ThocInput in = input({true, true});
+  in.base.z_des_m = 0.76;
+  const ThocOutput& out = thoc.update(data, in);
+  ASSERT_EQ(out.status, ThocStatus::kOk);
+  EXPECT_LT(out.level_residual[1], 1e-7);
+  EXPECT_LT(out.level_residual[2], 1e-7);
+  // Height error 1 cm with Kp = 300: commanded base z acceleration 3 m/s^2.
+  EXPECT_NEAR(out.udot[5], 300.0 * 0.01, 1e-6);
+}
+
+TEST_F(ThocTest, LowerLevelsNeverDegradeHigherOnes) {
+  // Changing the swing reference (level 4) wildly must not change levels 1-3.
+  for (int trial = 0; trial < 10; ++trial) {
+    Eigen::VectorXd q, u;
+    standing_state(model, rng, q, u, 1.0);
+    model::compute_all(model, data, q, u);
+    ThocInput in = input({true, false});
+    const ThocOutput a = thoc.update(data, in);
+    in.swing[1].p_W_des += Eigen::Vector3d(0.3, -0.2, 0.2);
+    in.swing[1].a_W_des = Eigen::Vector3d(40, 10, -30);
+    const ThocOutput b = thoc.update(data, in);
+    ASSERT_EQ(a.status, ThocStatus::kOk);
+    ASSERT_EQ(b.status, ThocStatus::kOk);
+    for (int lvl = 0; lvl < 3; ++lvl)
+      EXPECT_NEAR(a.level_residual[lvl], b.level_residual[lvl], 1e-6 * (1.0 + a.level_residual[lvl]))
+          << "level " << lvl + 1;
+    EXPECT_GT((a.tau_Nm - b.tau_Nm).norm(), 1e-3);  // the swing leg did react
+  }
+}
+
+TEST_F(ThocTest, UpdateDoesNotAllocate) {
+  Eigen::VectorXd q, u;
+  standing_state(model, rng, q, u, 1.0);
+  model::compute_all(model, data, q, u);
+  const ThocInput in1 = input({true, false});
+  const ThocInput in2 = input({true, true});
+  thoc.update(data, in1);  // warm-up: first solve of each level size
+  thoc.update(data, in2);
+  test::AllocationGuard guard;
+  thoc.update(data, in1);
+  thoc.update(data, in2);
+  EXPECT_EQ(guard.count(), 0u);
+}
+
+TEST_F(ThocTest, NanInputIsReportedNotPropagated) {
+  Eigen::VectorXd q, u;
+  standing_state(model, rng, q, u, 0.0);
+  model::compute_all(model, data, q, u);
+  ThocInput in = input({true, true});
+  in.f_mpc[3] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(thoc.update(data, in).status, ThocStatus::kBadInput);
+}
+
+}  // namespace
+}  // namespace strider::thoc
