@@ -124,7 +124,9 @@ const ThocOutput& Thoc::update(const model::Data& data, const ThocInput& in) {
   }
 
   int lv = 0;
-  // Level 1 (eq. 21): [M_b, -J_cb'] X = J_cb' f_mpc - h_b; swing feet: delta_f = 0 (gait, eq. 15).
+  // Level 1 (eq. 21): [M_b, -J_cb'] X = J_cb' f_mpc - h_b; swing feet carry no wrench
+  // (gait, eq. 15): delta_f = -f_mpc, which also covers an MPC plan that is a few
+  // milliseconds older than the latest lift-off.
   {
     qp::HqpLevel& l = I.hqp.level(lv++);
     l.A.setZero();
@@ -136,7 +138,7 @@ const ThocOutput& Thoc::update(const model::Data& data, const ThocInput& in) {
     for (int f = 0; f < kNumFeet; ++f) {
       if (in.stance[f]) continue;
       l.A.block(r, nv + kWrenchDim * f, kWrenchDim, kWrenchDim).setIdentity();
-      l.b.segment(r, kWrenchDim).setZero();
+      l.b.segment(r, kWrenchDim) = -in.f_mpc.segment<kWrenchDim>(kWrenchDim * f);
       r += kWrenchDim;
     }
   }

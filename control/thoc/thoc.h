@@ -46,7 +46,7 @@ struct SwingReference {
 
 struct ThocInput {
   std::array<bool, kNumFeet> stance{true, true};       ///< from the gait scheduler
-  FootWrenches f_mpc = FootWrenches::Zero();           ///< MPC wrenches (eq. 16d); swing feet must be 0
+  FootWrenches f_mpc = FootWrenches::Zero();           ///< MPC wrenches (eq. 16d); a swing foot's is cancelled
   BaseReference base;
   std::array<SwingReference, kNumFeet> swing;          ///< used for feet not in stance
 };

@@ -79,13 +79,16 @@ TEST_F(ThocTest, SatisfiesWholeBodyDynamicsAndEq32) {
     standing_state(model, rng, q, u, 1.0);
     model::compute_all(model, data, q, u);
     const std::array<bool, 2> stance = {trial % 3 != 1, trial % 3 != 2};
-    const ThocOutput& out = thoc.update(data, input(stance));
+    ThocInput in = input(stance);
+    for (int f = 0; f < 2; ++f)
+      if (!stance[f]) in.f_mpc.segment<4>(4 * f) << 5.0, 10.0, -20.0, 150.0;
+    const ThocOutput& out = thoc.update(data, in);
     ASSERT_EQ(out.status, ThocStatus::kOk) << "trial " << trial;
     // Level 1 is an exact equality and eq. 32 closes the actuated rows, so the
     // full eq. 9 holds to solver precision (forces ~ 450 N, M ~ 1: 1e-6 N absolute).
     EXPECT_LT(dynamics_residual(out).lpNorm<Eigen::Infinity>(), 1e-6) << "trial " << trial;
     EXPECT_LT(out.level_residual[0], 1e-6);
-    // Swing feet carry no force (gait, eq. 15).
+    // Swing feet carry no force (gait, eq. 15), even with a stale MPC wrench.
     for (int f = 0; f < 2; ++f)
       if (!stance[f]) {
         EXPECT_LT(out.f_total.segment<4>(4 * f).norm(), 1e-8);
