@@ -6,3 +6,5 @@ strider_add_test(NAME test_codec_fuzz SOURCES codec_fuzz_test.cc
   LIBS strider_can_protocol LABELS unit can fuzz)
 strider_add_test(NAME test_bus_load SOURCES bus_load_test.cc
   LIBS strider_can_protocol LABELS unit can)
+strider_add_test(NAME test_can_dbc SOURCES dbc_test.cc
+  LIBS strider_can_protocol LABELS unit can)

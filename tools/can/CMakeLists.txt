@@ -1,0 +1,3 @@
+# CAN tools: DBC generator, candump / canplayer for the strider bus URIs.
+add_executable(strider-can-dbc dbc_main.cc)
+target_link_libraries(strider-can-dbc PRIVATE strider_can_protocol strider_warnings)
