@@ -1,5 +1,7 @@
 #include "control/estimation/base_kalman_filter.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -35,6 +37,9 @@ void validate(const BaseKalmanFilterSettings& s) {
   require(finite_nonneg(s.initial_accel_bias_sigma_mps2), "initial_accel_bias_sigma_mps2", "a finite number >= 0");
   require(std::isfinite(s.initial_height_m), "initial_height_m", "a finite number");
   require(finite_pos(s.max_dt_s), "max_dt_s", "a finite number > 0");
+  require(finite_pos(s.max_specific_force_mps2), "max_specific_force_mps2", "a finite number > 0");
+  require(finite_pos(s.max_foot_distance_m), "max_foot_distance_m", "a finite number > 0");
+  require(finite_pos(s.max_foot_speed_mps), "max_foot_speed_mps", "a finite number > 0");
   require(s.max_consecutive_bad_inputs >= 1, "max_consecutive_bad_inputs", "an integer >= 1");
   require(s.gravity_W.allFinite(), "gravity_W", "three finite numbers");
 }
@@ -89,10 +94,12 @@ bool BaseKalmanFilter::input_ok(const Eigen::Matrix3d& R_WB, const Eigen::Vector
                                 const Eigen::Vector3d& f_B, const FeetKinematics& feet, double dt_s) const {
   if (!std::isfinite(dt_s) || dt_s <= 0.0 || dt_s > settings_.max_dt_s) return false;
   if (!R_WB.allFinite() || !w_WB_B.allFinite() || !f_B.allFinite()) return false;
+  if (f_B.cwiseAbs().maxCoeff() > settings_.max_specific_force_mps2) return false;
   // R_WB must be a rotation (a NaN-free but garbage matrix would corrupt the filter silently).
   if ((R_WB.transpose() * R_WB - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6) return false;
   for (const FootKinematics& f : feet) {
     if (!f.p_BF_B.allFinite() || !f.v_BF_B.allFinite() || !std::isfinite(f.stance_probability)) return false;
+    if (f.p_BF_B.norm() > settings_.max_foot_distance_m || f.v_BF_B.norm() > settings_.max_foot_speed_mps) return false;
   }
   return true;
 }

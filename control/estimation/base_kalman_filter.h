@@ -39,6 +39,9 @@ struct BaseKalmanFilterSettings {
   double initial_accel_bias_sigma_mps2 = 0.3;  ///< initial std of b_a (~30 mg, MEMS offset spec), m/s^2
   double initial_height_m = 0.75;           ///< base height used at initialisation when no foot is in stance, m
   double max_dt_s = 0.1;                    ///< larger or non-positive dt is rejected as bad input, s
+  double max_specific_force_mps2 = 160.0;   ///< |f_B| per axis above this (16 g, a MEMS range) is bad input
+  double max_foot_distance_m = 2.0;         ///< |p_BF_B| above this (beyond any leg) is bad input
+  double max_foot_speed_mps = 30.0;         ///< |v_BF_B| above this is bad input
   int max_consecutive_bad_inputs = 20;      ///< after this many skipped ticks in a row the filter re-initialises
   Eigen::Vector3d gravity_W{0.0, 0.0, -9.81};  ///< m/s^2
 };

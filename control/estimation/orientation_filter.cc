@@ -38,23 +38,29 @@ void validate(const OrientationFilterSettings& s) {
   require(std::isfinite(s.max_gyro_bias_radps) && s.max_gyro_bias_radps >= 0.0, "max_gyro_bias_radps",
           "a finite number >= 0");
   require(std::isfinite(s.max_dt_s) && s.max_dt_s > 0.0, "max_dt_s", "a finite number > 0");
+  require(std::isfinite(s.max_gyro_radps) && s.max_gyro_radps > 0.0, "max_gyro_radps", "a finite number > 0");
+  require(s.initial_gyro_bias_B.allFinite() &&
+              s.initial_gyro_bias_B.cwiseAbs().maxCoeff() <= s.max_gyro_bias_radps,
+          "initial_gyro_bias_B", "three finite numbers within max_gyro_bias_radps");
 }
 
 OrientationFilter::OrientationFilter(OrientationFilterSettings settings) : settings_(settings) {
   validate(settings_);
+  gyro_bias_B_ = settings_.initial_gyro_bias_B;
 }
 
 void OrientationFilter::reset() {
   initialized_ = false;
   quat_WB_.setIdentity();
   w_WB_B_.setZero();
-  gyro_bias_B_.setZero();
+  gyro_bias_B_ = settings_.initial_gyro_bias_B;
 }
 
 EstimatorStatus OrientationFilter::update(const ImuSample& imu, double dt_s) {
   // Reject non-finite or degenerate input without touching the state.
   const double qnorm = imu.quat_WB.norm();
   if (!std::isfinite(qnorm) || qnorm < 0.5 || qnorm > 1.5 || !imu.gyro_B_radps.allFinite() ||
+      imu.gyro_B_radps.cwiseAbs().maxCoeff() > settings_.max_gyro_radps ||
       !std::isfinite(dt_s) || dt_s <= 0.0 || dt_s > settings_.max_dt_s) {
     ++bad_input_count_;
     return EstimatorStatus::kBadInput;

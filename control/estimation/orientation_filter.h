@@ -19,9 +19,11 @@ namespace strider::estimation {
 
 /// Gains of the complementary filter; defaults tuned for a 1 kHz MEMS IMU.
 struct OrientationFilterSettings {
-  double kp_per_s = 2.0;         ///< pull toward the IMU quaternion, 1/s (crossover ~0.3 Hz); <= 0: passthrough
-  double ki_per_s2 = 0.05;       ///< gyro-bias learning gain, 1/s^2 (bias time constant ~kp/ki = 40 s); 0: off
+  double kp_per_s = 1.0;         ///< pull toward the IMU quaternion, 1/s (crossover ~0.16 Hz); <= 0: passthrough
+  double ki_per_s2 = 0.25;       ///< gyro-bias learning gain, 1/s^2 (kp^2/4: critically damped, settles in ~8 s); 0: off
+  Eigen::Vector3d initial_gyro_bias_B = Eigen::Vector3d::Zero();  ///< e.g. from a standstill calibration, rad/s
   double max_gyro_bias_radps = 0.1;  ///< |bias| clamp per axis, rad/s (~6 deg/s, beyond any MEMS spec)
+  double max_gyro_radps = 35.0;  ///< |gyro| per axis above this (2000 deg/s, a MEMS range) is bad input
   double max_dt_s = 0.1;         ///< larger or non-positive dt is rejected as bad input
 };
 
