@@ -1,0 +1,32 @@
+#include "control/gait/foot_placement.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace strider::gait {
+
+FootPlacement plan_foothold(const FootPlacementSettings& s, const FootPlacementInput& in) {
+  FootPlacement out;
+  const Eigen::Vector3d v_b(in.v_WB_W.x(), in.v_WB_W.y(), 0.0);
+  const Eigen::Vector3d v_des(in.v_des_W.x(), in.v_des_W.y(), 0.0);
+  const Eigen::Vector3d w_z(0.0, 0.0, in.w_z_des_radps);
+
+  // Eq. 17 term by term (all W).
+  out.hip_W = in.p_WB_W + in.R_WB * in.p_BH_B;
+  out.neutral_W = 0.5 * in.t_stance_s * v_b;
+  out.raibert_W = s.k_raibert_s * (v_b - v_des);
+  out.yaw_W = 0.5 * std::sqrt(std::max(in.height_m, 0.0) / s.gravity_mps2) * v_b.cross(w_z);
+
+  // Clamp the horizontal offset from the hip projection to a reachable step.
+  Eigen::Vector2d offset = (out.neutral_W + out.raibert_W + out.yaw_W).head<2>();
+  const double len = offset.norm();
+  if (len > s.max_step_m) {
+    offset *= s.max_step_m / len;
+    out.clamped = true;
+  }
+  out.p_WF_des.head<2>() = out.hip_W.head<2>() + offset;
+  out.p_WF_des.z() = in.stance_plane_z_m - s.touchdown_depth_m;
+  return out;
+}
+
+}  // namespace strider::gait

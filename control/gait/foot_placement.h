@@ -1,0 +1,51 @@
+#pragma once
+// Swing-foot target (paper eq. 17), all vectors in world W (m, m/s):
+//   p_f_des = p_com + R_WB p_B_hip + t_stance/2 v_b + k (v_b - v_b_des)
+//             + 1/2 sqrt(z/g) v_b x w_z_des
+// with v_b, v_b_des the horizontal parts of the CoM velocity (z component dropped), w_z_des
+// = [0, 0, yaw rate]. The horizontal offset from the hip's projection (terms 3-5) is clamped
+// to max_step_m; z is the stance plane minus touchdown_depth_m (touch slightly early).
+// Pure function, real-time safe.
+#include <Eigen/Dense>
+
+namespace strider::gait {
+
+struct FootPlacementSettings {
+  /// Raibert velocity-error gain k (s), >= 0. Default 0.05 s: mid of the usual 0.03-0.1 s range,
+  /// about a fifth of sqrt(z/g) = 0.28 s at 0.75 m, so the capture term cannot dominate.
+  double k_raibert_s = 0.05;
+  /// Touchdown target below the stance plane (m), paper: 10 mm.
+  double touchdown_depth_m = 0.010;
+  /// Largest horizontal distance of the foothold from the hip's ground projection (m). Default
+  /// 0.40 m: a 0.76 m leg at 0.75 m base height reaches about 0.45 m, keep some margin.
+  double max_step_m = 0.40;
+  double gravity_mps2 = 9.81;
+};
+
+/// Inputs of eq. 17 for one leg.
+struct FootPlacementInput {
+  Eigen::Vector3d p_WB_W = Eigen::Vector3d::Zero();     ///< p_com: CoM position
+  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();   ///< base orientation
+  Eigen::Vector3d p_BH_B = Eigen::Vector3d::Zero();     ///< hip position in base frame B
+  Eigen::Vector3d v_WB_W = Eigen::Vector3d::Zero();     ///< actual CoM velocity (z ignored)
+  Eigen::Vector3d v_des_W = Eigen::Vector3d::Zero();    ///< desired CoM velocity (z ignored)
+  double w_z_des_radps = 0.0;                           ///< desired yaw rate
+  double height_m = 0.75;                               ///< z of eq. 17 (CoM height over the ground)
+  double t_stance_s = 0.25;                             ///< stance duration
+  double stance_plane_z_m = 0.0;                        ///< ground height under the stance foot
+};
+
+/// The terms of eq. 17 separately (W), for telemetry and tests; p_WF_des is their sum after clamping.
+struct FootPlacement {
+  Eigen::Vector3d hip_W = Eigen::Vector3d::Zero();       ///< p_com + R_WB p_B_hip
+  Eigen::Vector3d neutral_W = Eigen::Vector3d::Zero();   ///< t_stance/2 v_b
+  Eigen::Vector3d raibert_W = Eigen::Vector3d::Zero();   ///< k (v_b - v_b_des)
+  Eigen::Vector3d yaw_W = Eigen::Vector3d::Zero();       ///< 1/2 sqrt(z/g) v_b x w_z_des
+  Eigen::Vector3d p_WF_des = Eigen::Vector3d::Zero();    ///< foothold target
+  bool clamped = false;                                  ///< offset limited to max_step_m
+};
+
+/// Eq. 17 with the step clamp and the touchdown depth. Real-time safe.
+FootPlacement plan_foothold(const FootPlacementSettings& s, const FootPlacementInput& in);
+
+}  // namespace strider::gait

@@ -1,0 +1,87 @@
+#include "control/gait/swing_trajectory.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace strider::gait {
+
+SwingTrajectory::SwingTrajectory(const SwingSettings& settings) : settings_(settings) {
+  if (!(settings_.step_height_m >= 0.0))
+    throw std::invalid_argument("SwingSettings.step_height_m: expected >= 0 m");
+  if (!(settings_.replan_freeze_phase >= 0.0 && settings_.replan_freeze_phase < 1.0))
+    throw std::invalid_argument("SwingSettings.replan_freeze_phase: expected in [0, 1)");
+  if (!(settings_.late_extension_speed_mps >= 0.0))
+    throw std::invalid_argument("SwingSettings.late_extension_speed_mps: expected >= 0 m/s");
+}
+
+void SwingTrajectory::set_control_points(const Eigen::Vector3d& p_d_W) {
+  // Eq. 18 control points: p1 over the midpoint, p2 over the target, both at p0_z + H.
+  pd_ = p_d_W;
+  const double z_top = p0_.z() + settings_.step_height_m;
+  p1_ << 0.5 * (p0_.x() + pd_.x()), 0.5 * (p0_.y() + pd_.y()), z_top;
+  p2_ << pd_.x(), pd_.y(), z_top;
+}
+
+void SwingTrajectory::start(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& p_d_W, double duration_s) {
+  p0_ = p0_W;
+  duration_s_ = duration_s > 0.0 ? duration_s : duration_s_;
+  set_control_points(p_d_W);
+  m_replan_ = 0.0;
+  d0_.setZero();
+  d1_.setZero();
+}
+
+void SwingTrajectory::bezier(double m, Eigen::Vector3d& x, Eigen::Vector3d& dx, Eigen::Vector3d& ddx) const {
+  const double n = 1.0 - m;
+  x = n * n * n * p0_ + 3.0 * m * n * n * p1_ + 3.0 * m * m * n * p2_ + m * m * m * pd_;
+  dx = 3.0 * n * n * (p1_ - p0_) + 6.0 * m * n * (p2_ - p1_) + 3.0 * m * m * (pd_ - p2_);
+  ddx = 6.0 * n * (p2_ - 2.0 * p1_ + p0_) + 6.0 * m * (pd_ - 2.0 * p2_ + p1_);
+}
+
+bool SwingTrajectory::replan(const Eigen::Vector3d& p_d_W, double m) {
+  m = std::clamp(m, 0.0, 1.0);
+  if (m >= settings_.replan_freeze_phase) return false;
+  // Old curve (with its correction) at m, in the m-domain.
+  const SwingPoint old_pt = evaluate(m);
+  const Eigen::Vector3d old_x = old_pt.p_W, old_dx = old_pt.v_W * duration_s_;
+  set_control_points(p_d_W);
+  Eigen::Vector3d x, dx, ddx;
+  bezier(m, x, dx, ddx);
+  m_replan_ = m;
+  d0_ = old_x - x;
+  d1_ = old_dx - dx;
+  return true;
+}
+
+SwingPoint SwingTrajectory::evaluate(double m) const {
+  m = std::clamp(m, 0.0, 1.0);
+  Eigen::Vector3d x, dx, ddx;
+  bezier(m, x, dx, ddx);
+  // Replanning correction c(m) = (d0 + d1 u) b(s), u = m - m_r, s = u / (1 - m_r).
+  if (m >= m_replan_ && (d0_.any() || d1_.any())) {
+    const double L = 1.0 - m_replan_;
+    const double u = m - m_replan_, s = u / L;
+    const double b = 1.0 - 3.0 * s * s + 2.0 * s * s * s;
+    const double db = (-6.0 * s + 6.0 * s * s) / L;      // d b / dm
+    const double ddb = (-6.0 + 12.0 * s) / (L * L);      // d2 b / dm2
+    const Eigen::Vector3d lin = d0_ + d1_ * u;
+    x += lin * b;
+    dx += d1_ * b + lin * db;
+    ddx += 2.0 * d1_ * db + lin * ddb;
+  }
+  // Chain rule: d/dt = (1/T) d/dm.
+  SwingPoint p;
+  p.p_W = x;
+  p.v_W = dx / duration_s_;
+  p.a_W = ddx / (duration_s_ * duration_s_);
+  return p;
+}
+
+SwingPoint SwingTrajectory::evaluate_late(double late_s) const {
+  SwingPoint p;
+  p.p_W = pd_ - Eigen::Vector3d(0.0, 0.0, settings_.late_extension_speed_mps * std::max(late_s, 0.0));
+  p.v_W = Eigen::Vector3d(0.0, 0.0, -settings_.late_extension_speed_mps);
+  return p;
+}
+
+}  // namespace strider::gait

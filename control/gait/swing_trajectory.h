@@ -1,0 +1,67 @@
+#pragma once
+// Third-order Bezier swing-foot trajectory (paper eq. 18) in world W:
+//   x(m) = (1-m)^3 p0 + 3m(1-m)^2 p1 + 3m^2(1-m) p2 + m^3 p_d,   m = t / T_swing in [0, 1]
+//   p1 = [mid(p0, p_d)_xy, p0_z + H],  p2 = [p_d_xy, p0_z + H].
+// Velocity and acceleration by the chain rule (d/dt = 1/T d/dm). With p_d_z = p0_z the apex
+// is p0_z + 0.75 H at m = 1/2. Replanning p_d during swing keeps position and velocity
+// continuous (C1) at the replanning phase: see replan(). Past m = 1 (late touchdown) the
+// foot keeps extending straight down at a constant speed. Real-time safe (no allocation).
+#include <Eigen/Dense>
+
+namespace strider::gait {
+
+struct SwingSettings {
+  double step_height_m = 0.15;          ///< H (m), section 6
+  double replan_freeze_phase = 0.9;     ///< replan() is ignored from this phase on, in [0, 1)
+  double late_extension_speed_mps = 0.3;///< downward speed past the nominal end (m/s), >= 0
+};
+
+/// Desired foot point in W: position (m), velocity (m/s), acceleration (m/s^2).
+struct SwingPoint {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
+};
+
+class SwingTrajectory {
+ public:
+  /// Throws std::invalid_argument (naming the field) on invalid settings.
+  explicit SwingTrajectory(const SwingSettings& settings = {});
+
+  /// New swing at lift-off from p0_W to p_d_W lasting duration_s (> 0). Real-time safe.
+  void start(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& p_d_W, double duration_s);
+
+  /// Move the target to p_d_W at phase m. The curve becomes the new Bezier plus a correction
+  /// (d0 + d1 (m' - m)) b(s), s = (m' - m)/(1 - m), b = 1 - 3s^2 + 2s^3, where d0, d1 are the
+  /// position and d/dm differences old - new at m: position and velocity stay continuous at m
+  /// and the correction vanishes (with its slope) at touchdown, so x(1) = p_d_W exactly.
+  /// Acceleration may jump at m; phases before m then read the new Bezier (no history kept).
+  /// Ignored (returns false) for m >= replan_freeze_phase.
+  bool replan(const Eigen::Vector3d& p_d_W, double m);
+
+  /// Point at phase m (clamped to [0, 1]). Real-time safe.
+  SwingPoint evaluate(double m) const;
+  /// Point late_s seconds past the nominal end: p_d lowered at late_extension_speed_mps.
+  SwingPoint evaluate_late(double late_s) const;
+
+  const Eigen::Vector3d& p0() const { return p0_; }
+  const Eigen::Vector3d& p1() const { return p1_; }
+  const Eigen::Vector3d& p2() const { return p2_; }
+  const Eigen::Vector3d& p_d() const { return pd_; }
+  double duration_s() const { return duration_s_; }
+
+ private:
+  /// Bezier only (no correction): position, d/dm, d2/dm2.
+  void bezier(double m, Eigen::Vector3d& x, Eigen::Vector3d& dx, Eigen::Vector3d& ddx) const;
+  void set_control_points(const Eigen::Vector3d& p_d_W);
+
+  SwingSettings settings_;
+  Eigen::Vector3d p0_ = Eigen::Vector3d::Zero(), p1_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p2_ = Eigen::Vector3d::Zero(), pd_ = Eigen::Vector3d::Zero();
+  double duration_s_ = 0.25;
+  // Replanning correction (zero until the first replan).
+  double m_replan_ = 0.0;
+  Eigen::Vector3d d0_ = Eigen::Vector3d::Zero(), d1_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace strider::gait

@@ -1,0 +1,80 @@
+// Foot placement (eq. 17): each term isolated against its formula, the touchdown depth, the
+// reachability clamp.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "control/gait/foot_placement.h"
+
+namespace strider::gait {
+namespace {
+
+FootPlacementInput base_input() {
+  FootPlacementInput in;
+  in.p_WB_W = {1.0, 2.0, 0.75};
+  in.R_WB = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  in.p_BH_B = {0.0, 0.1, -0.05};
+  return in;
+}
+
+TEST(FootPlacement, AtRestTheFootGoesUnderTheHipBelowTheStancePlane) {
+  FootPlacementSettings s;
+  FootPlacementInput in = base_input();
+  in.stance_plane_z_m = 0.02;
+  const FootPlacement fp = plan_foothold(s, in);
+  const Eigen::Vector3d hip = in.p_WB_W + in.R_WB * in.p_BH_B;
+  EXPECT_LT((fp.p_WF_des.head<2>() - hip.head<2>()).norm(), 1e-15);
+  EXPECT_DOUBLE_EQ(fp.p_WF_des.z(), 0.02 - 0.010);  // 10 mm below the stance plane
+}
+
+TEST(FootPlacement, TrackedVelocityGivesOnlyTheNeutralTerm) {
+  FootPlacementSettings s;
+  FootPlacementInput in = base_input();
+  in.v_WB_W = {1.5, -0.2, 0.3};  // z ignored by eq. 17
+  in.v_des_W = in.v_WB_W;
+  const FootPlacement fp = plan_foothold(s, in);
+  EXPECT_LT((fp.neutral_W - Eigen::Vector3d(0.125 * 1.5, -0.125 * 0.2, 0.0)).norm(), 1e-15);
+  EXPECT_LT(fp.raibert_W.norm(), 1e-15);
+  EXPECT_LT(fp.yaw_W.norm(), 1e-15);
+}
+
+TEST(FootPlacement, VelocityErrorGivesTheRaibertTerm) {
+  FootPlacementSettings s;
+  FootPlacementInput in = base_input();
+  in.v_WB_W = {0.4, 0.1, 0.0};
+  in.v_des_W = {1.0, 0.0, 0.0};
+  const FootPlacement fp = plan_foothold(s, in);
+  EXPECT_LT((fp.raibert_W - s.k_raibert_s * Eigen::Vector3d(-0.6, 0.1, 0.0)).norm(), 1e-15);
+  // Sum of terms = target (no clamp).
+  EXPECT_FALSE(fp.clamped);
+  EXPECT_LT((fp.p_WF_des.head<2>() - (fp.hip_W + fp.neutral_W + fp.raibert_W + fp.yaw_W).head<2>()).norm(), 1e-15);
+}
+
+TEST(FootPlacement, YawRateGivesTheCompensationTerm) {
+  FootPlacementSettings s;
+  FootPlacementInput in = base_input();
+  in.v_WB_W = {1.0, 0.0, 0.0};
+  in.v_des_W = in.v_WB_W;
+  in.w_z_des_radps = 0.5;
+  in.height_m = 0.8;
+  const FootPlacement fp = plan_foothold(s, in);
+  // v x w_z = (v_y w, -v_x w, 0) = (0, -0.5, 0), scaled by 1/2 sqrt(z/g).
+  const double c = 0.5 * std::sqrt(0.8 / 9.81);
+  EXPECT_LT((fp.yaw_W - Eigen::Vector3d(0.0, -0.5 * c, 0.0)).norm(), 1e-15);
+}
+
+TEST(FootPlacement, HugeDisturbanceIsClampedToAReachableStep) {
+  FootPlacementSettings s;
+  FootPlacementInput in = base_input();
+  in.v_WB_W = {4.0, 3.0, 0.0};
+  const FootPlacement fp = plan_foothold(s, in);
+  EXPECT_TRUE(fp.clamped);
+  const Eigen::Vector2d offset = fp.p_WF_des.head<2>() - fp.hip_W.head<2>();
+  EXPECT_NEAR(offset.norm(), s.max_step_m, 1e-12);
+  // Direction kept: parallel to the unclamped offset (here along the velocity, 3-4-5).
+  EXPECT_NEAR(offset.x() / offset.y(), 4.0 / 3.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace strider::gait

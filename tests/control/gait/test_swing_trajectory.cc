@@ -1,0 +1,95 @@
+// Bezier swing trajectory (eq. 18): endpoints, the exact apex, derivatives against finite
+// differences, C1-continuous replanning that still lands on the new target.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "control/gait/swing_trajectory.h"
+#include "tests/support/alloc_counter.h"
+
+namespace strider::gait {
+namespace {
+
+const Eigen::Vector3d kP0(0.10, 0.12, 0.0), kPd(0.45, 0.08, 0.0);
+
+TEST(SwingTrajectory, EndpointsAndControlPoints) {
+  SwingTrajectory sw;
+  sw.start(kP0, kPd, 0.25);
+  EXPECT_LT((sw.evaluate(0.0).p_W - kP0).norm(), 1e-15);
+  EXPECT_LT((sw.evaluate(1.0).p_W - kPd).norm(), 1e-15);
+  EXPECT_LT((sw.p1() - Eigen::Vector3d(0.275, 0.10, 0.15)).norm(), 1e-15);
+  EXPECT_LT((sw.p2() - Eigen::Vector3d(0.45, 0.08, 0.15)).norm(), 1e-15);
+}
+
+TEST(SwingTrajectory, ApexIsThreeQuartersOfStepHeightAtMidSwing) {
+  // z(m) = z0 + 3 m (1-m) H for p_d_z = p0_z: maximum 0.75 H at m = 1/2 (exact).
+  SwingTrajectory sw;
+  sw.start(kP0, kPd, 0.25);
+  double best = -1.0, m_best = 0.0;
+  for (int k = 0; k <= 1000; ++k) {
+    const double m = k / 1000.0, z = sw.evaluate(m).p_W.z();
+    if (z > best) best = z, m_best = m;
+  }
+  EXPECT_NEAR(best, 0.75 * 0.15, 1e-15);
+  EXPECT_DOUBLE_EQ(m_best, 0.5);
+  EXPECT_NEAR(sw.evaluate(0.5).v_W.z(), 0.0, 1e-14);
+}
+
+TEST(SwingTrajectory, DerivativesMatchFiniteDifferencesInTime) {
+  const double T = 0.25;
+  SwingTrajectory sw;
+  sw.start(kP0, Eigen::Vector3d(0.45, 0.08, -0.01), T);
+  const double h = 1e-6;  // in time; central differences, error O(h^2) + rounding 1e-16/h
+  for (double m : {0.05, 0.3, 0.5, 0.77, 0.95}) {
+    const double t = m * T;
+    const SwingPoint p = sw.evaluate(m), pp = sw.evaluate((t + h) / T), pm = sw.evaluate((t - h) / T);
+    EXPECT_LT((p.v_W - (pp.p_W - pm.p_W) / (2 * h)).norm(), 1e-7) << m;
+    EXPECT_LT((p.a_W - (pp.v_W - pm.v_W) / (2 * h)).norm(), 1e-5) << m;
+  }
+}
+
+TEST(SwingTrajectory, ReplanKeepsPositionAndVelocityContinuousAndLandsOnTheNewTarget) {
+  const double T = 0.25;
+  SwingTrajectory sw;
+  sw.start(kP0, kPd, T);
+  const double m_r = 0.4;
+  const SwingPoint before = sw.evaluate(m_r);
+  const Eigen::Vector3d new_target(0.55, 0.02, -0.01);
+  ASSERT_TRUE(sw.replan(new_target, m_r));
+  const SwingPoint after = sw.evaluate(m_r);
+  EXPECT_LT((after.p_W - before.p_W).norm(), 1e-14);
+  EXPECT_LT((after.v_W - before.v_W).norm(), 1e-12);
+  EXPECT_LT((sw.evaluate(1.0).p_W - new_target).norm(), 1e-14);
+  // Derivatives stay consistent after the replan (FD check on the corrected curve).
+  const double h = 1e-6;
+  for (double m : {0.5, 0.8}) {
+    const double t = m * T;
+    const SwingPoint p = sw.evaluate(m), pp = sw.evaluate((t + h) / T), pm = sw.evaluate((t - h) / T);
+    EXPECT_LT((p.v_W - (pp.p_W - pm.p_W) / (2 * h)).norm(), 1e-7) << m;
+    EXPECT_LT((p.a_W - (pp.v_W - pm.v_W) / (2 * h)).norm(), 1e-5) << m;
+  }
+  // A second replan composes: still continuous, still lands.
+  const SwingPoint b2 = sw.evaluate(0.6);
+  ASSERT_TRUE(sw.replan(Eigen::Vector3d(0.50, 0.05, -0.01), 0.6));
+  EXPECT_LT((sw.evaluate(0.6).p_W - b2.p_W).norm(), 1e-14);
+  EXPECT_LT((sw.evaluate(0.6).v_W - b2.v_W).norm(), 1e-12);
+  EXPECT_LT((sw.evaluate(1.0).p_W - Eigen::Vector3d(0.50, 0.05, -0.01)).norm(), 1e-14);
+  // Frozen near touchdown.
+  EXPECT_FALSE(sw.replan(Eigen::Vector3d::Zero(), 0.95));
+}
+
+TEST(SwingTrajectory, LateExtensionMovesDownAndEvaluateDoesNotAllocate) {
+  SwingTrajectory sw;
+  sw.start(kP0, kPd, 0.25);
+  test::AllocationGuard guard;
+  const SwingPoint late = sw.evaluate_late(0.05);
+  sw.replan(kPd + Eigen::Vector3d(0.01, 0, 0), 0.3);
+  const SwingPoint mid = sw.evaluate(0.5);
+  EXPECT_EQ(guard.count(), 0u);
+  EXPECT_NEAR(late.p_W.z(), kPd.z() - 0.3 * 0.05, 1e-15);
+  EXPECT_LT(late.v_W.z(), 0.0);
+  EXPECT_GT(mid.p_W.z(), 0.1);
+}
+
+}  // namespace
+}  // namespace strider::gait
