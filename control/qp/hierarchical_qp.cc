@@ -81,6 +81,10 @@ bool HierarchicalQp::resize(int n, int n_in, std::span<const int> rows) {
 HqpLevel& HierarchicalQp::level(int i) { return level_[i]; }
 HqpConstraints& HierarchicalQp::constraints() { return constraints_; }
 
+void HierarchicalQp::reset_warm_start() {
+  for (DenseQp& qp : qp_) qp.reset_warm_start();
+}
+
 const HqpResult& HierarchicalQp::solve() {
   const auto t0 = std::chrono::steady_clock::now();
   const int n = n_;

@@ -68,6 +68,8 @@ class HierarchicalQp {
 
   DenseQp::ConstVecMap x() const { return DenseQp::ConstVecMap(x_.data(), n_); }  ///< solution (n)
   const HqpResult& result() const { return result_; }
+  /// Forget every level's previous active set (next solve starts cold). Real-time safe.
+  void reset_warm_start();
   HqpSettings& settings() { return settings_; }
 
  private:
