@@ -8,7 +8,7 @@
 
 namespace strider::estimation {
 
-/// Number of feet of the biped; fixed at compile time so all filter matrices are fixed-size.
+/// Number of feet of the biped (index 0 = left, 1 = right); fixed at compile time so all filter matrices are fixed-size.
 inline constexpr int kNumFeet = 2;
 
 /// Foot point F (sole centre or active contact point) relative to the base, from joint encoders.

@@ -1,6 +1,6 @@
 #include "control/estimation/state_estimator.h"
 
-#include "control/estimation/euler_zyx.h"
+#include "control/model/configuration.h"
 
 #include <limits>
 
@@ -46,7 +46,7 @@ void StateEstimator::reset_base(const Eigen::Vector3d& p_WB, const Eigen::Vector
 void StateEstimator::publish() {
   state_.quat_WB = orientation_.quat_WB();
   state_.R_WB = orientation_.R_WB();
-  state_.rpy_rad = euler_zyx_from_rotation(state_.R_WB);
+  state_.rpy_rad = model::euler_zyx(state_.R_WB);
   state_.w_WB_B = orientation_.w_WB_B();
   state_.w_WB_W = orientation_.w_WB_W();
   state_.gyro_bias_B = orientation_.gyro_bias_B();

@@ -7,5 +7,6 @@ strider_add_test(NAME test_estimation
     test_base_kalman_filter.cc
     test_contact_force_estimator.cc
     test_state_estimator.cc
+    test_leg_kinematics_adapter.cc
   LIBS strider_estimation
   LABELS unit estimation)

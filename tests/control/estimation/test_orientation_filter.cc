@@ -1,4 +1,3 @@
-#include "control/estimation/euler_zyx.h"
 #include "control/estimation/orientation_filter.h"
 #include "synthetic_walk.h"
 
@@ -7,28 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 namespace strider::estimation::test {
 namespace {
 
 double angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return Eigen::AngleAxisd(a.conjugate() * b).angle();
-}
-
-TEST(EulerZyx, RoundTripAndKnownAngles) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-1.5, 1.5);
-  for (int k = 0; k < 200; ++k) {
-    const Eigen::Vector3d rpy(2 * u(rng), u(rng), 2 * u(rng));
-    // Inverse trig of a rotation built from the same angles: exact to rounding (~1e-15 per op).
-    EXPECT_LT((euler_zyx_from_rotation(rotation_from_euler_zyx(rpy)) - rpy).norm(), 1e-12);
-  }
-  // Pure yaw of 0.3 rad gives [0, 0, 0.3]; pure pitch 0.2 gives [0, 0.2, 0].
-  EXPECT_LT((euler_zyx_from_rotation(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix()) -
-             Eigen::Vector3d(0, 0, 0.3)).norm(), 1e-15);
-  EXPECT_LT((euler_zyx_from_rotation(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()).toRotationMatrix()) -
-             Eigen::Vector3d(0, 0.2, 0)).norm(), 1e-15);
 }
 
 TEST(OrientationFilter, PassthroughReturnsImuQuaternionAndRawGyro) {
