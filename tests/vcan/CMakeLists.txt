@@ -20,6 +20,12 @@ add_test(NAME vcan_smoke_small_txq
           -- $<TARGET_FILE:strider_vcan_smoke>)
 set_tests_properties(vcan_smoke vcan_smoke_small_txq PROPERTIES LABELS vcan TIMEOUT 400)
 
+# The harness itself: exit status passed through, timeout and missing binary
+# reported as failures (125), never as a pass or a skip.
+add_test(NAME vcan_harness_exit_codes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/harness_exit_codes.sh ${STRIDER_VCAN_VM} ${PROJECT_BINARY_DIR})
+set_tests_properties(vcan_harness_exit_codes PROPERTIES LABELS vcan TIMEOUT 400)
+
 # The SocketCAN backend's gtest binary (built by the CAN layer). The small-txq
 # run needs --tx-rate: vcan itself sends instantly, so its queue never fills.
 # On that one-frame, 1000 frames/s queue any burst overflows by design, so it
