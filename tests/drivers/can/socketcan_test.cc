@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <linux/can/error.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -36,6 +37,16 @@ CanFrame classic(uint32_t id, uint8_t fill, unsigned len = 8) {
   std::memset(d, fill, sizeof(d));
   return make_frame(id, d, len, false);
 }
+// Sends, waiting out a full transmit queue (the VM's small-txq run drains vcan0 at 1000
+// frames/s through a one-frame queue, so bursts see ENOBUFS); gives up after 2 s.
+CanStatus send_retry(CanBus& b, const CanFrame& f) {
+  CanStatus s = CanStatus::kNoBuffer;
+  for (int i = 0; i < 2000 && s == CanStatus::kNoBuffer; ++i) {
+    s = b.send(f);
+    if (s == CanStatus::kNoBuffer) ::usleep(1000);
+  }
+  return s;
+}
 // Drains whatever is pending (e.g. frames of an earlier test still queued).
 void drain(CanBus& b) {
   CanFrame f;
@@ -48,7 +59,7 @@ TEST(SocketCan, SendAndReceiveBetweenTwoSockets) {
   auto b = open_bus();
   EXPECT_EQ(a->name(), iface());
   const int64_t t0 = now_ns(CLOCK_REALTIME);
-  for (uint8_t i = 0; i < 50; ++i) ASSERT_EQ(a->send(classic(0x100 + i, i, i % 9)), CanStatus::kOk);
+  for (uint8_t i = 0; i < 50; ++i) ASSERT_EQ(send_retry(*a, classic(0x100 + i, i, i % 9)), CanStatus::kOk);
   for (uint8_t i = 0; i < 50; ++i) {
     CanFrame f;
     ASSERT_EQ(b->receive(f, 1000 * kMs), CanStatus::kOk) << int(i);
@@ -62,13 +73,13 @@ TEST(SocketCan, SendAndReceiveBetweenTwoSockets) {
   }
   CanFrame f;
   EXPECT_EQ(a->poll(f), CanStatus::kTimeout);  // own frames are off by default
-  EXPECT_EQ(a->status().counters.tx_frames, 50u);
+  EXPECT_EQ(a->status().counters.tx_frames, 50u);  // frames refused with ENOBUFS and retried are not counted
   EXPECT_EQ(b->status().counters.rx_frames, 50u);
 }
 
 TEST(SocketCan, ReceiveOwnWhenEnabled) {
   auto a = open_bus("own=1");
-  ASSERT_EQ(a->send(classic(0x321, 0xAA)), CanStatus::kOk);
+  ASSERT_EQ(send_retry(*a, classic(0x321, 0xAA)), CanStatus::kOk);
   CanFrame f;
   ASSERT_EQ(a->receive(f, 1000 * kMs), CanStatus::kOk);
   EXPECT_EQ(f.id(), 0x321u);
@@ -80,7 +91,7 @@ TEST(SocketCan, KernelFiltersPassOnlyMatchingIds) {
   ASSERT_EQ(b->set_filters(std::vector<CanFilter>{{0x180, 0x780, false}, {0x080, 0x7FF, false}}), CanStatus::kOk);
   auto c = open_bus();
   ASSERT_EQ(c->set_filters(std::vector<CanFilter>{{0x080, 0x7FF, true}}), CanStatus::kOk);
-  for (uint32_t id : {0x080u, 0x181u, 0x1FFu, 0x200u, 0x281u, 0x700u, 0x17Fu}) ASSERT_EQ(a->send(classic(id, 1)), CanStatus::kOk);
+  for (uint32_t id : {0x080u, 0x181u, 0x1FFu, 0x200u, 0x281u, 0x700u, 0x17Fu}) ASSERT_EQ(send_retry(*a, classic(id, 1)), CanStatus::kOk);
   std::vector<uint32_t> got_b, got_c;
   CanFrame f;
   while (b->receive(f, 100 * kMs) == CanStatus::kOk) got_b.push_back(f.id());
@@ -110,7 +121,7 @@ TEST(SocketCan, CanFdFramesWithBitRateSwitch) {
   uint8_t d[64];
   for (int i = 0; i < 64; ++i) d[i] = static_cast<uint8_t>(i * 7);
   for (unsigned len : {12u, 16u, 24u, 32u, 64u}) {
-    ASSERT_EQ(a->send(make_frame(0x190, d, len, true)), CanStatus::kOk);
+    ASSERT_EQ(send_retry(*a, make_frame(0x190, d, len, true)), CanStatus::kOk);
     CanFrame f;
     ASSERT_EQ(b->receive(f, 1000 * kMs), CanStatus::kOk);
     EXPECT_TRUE(f.fd);
@@ -133,7 +144,7 @@ TEST(SocketCan, ErrorFramesReportBusOffAndRestart) {
   ASSERT_EQ(b->set_error_mask(CAN_ERR_BUSOFF | CAN_ERR_RESTARTED), CanStatus::kOk);
   CanFrame err = classic(0, 0, CAN_ERR_DLC);
   err.raw.can_id = CAN_ERR_FLAG | CAN_ERR_BUSOFF;
-  ASSERT_EQ(injector->send(err), CanStatus::kOk);
+  ASSERT_EQ(send_retry(*injector, err), CanStatus::kOk);
   CanFrame f;
   ASSERT_EQ(b->receive(f, 1000 * kMs), CanStatus::kOk);
   EXPECT_TRUE(f.is_error());
@@ -145,16 +156,17 @@ TEST(SocketCan, ErrorFramesReportBusOffAndRestart) {
   EXPECT_EQ(quiet->status().state, BusState::kBusOff);
   EXPECT_EQ(quiet->status().counters.error_frames, 1u);
   err.raw.can_id = CAN_ERR_FLAG | CAN_ERR_RESTARTED;
-  ASSERT_EQ(injector->send(err), CanStatus::kOk);
+  ASSERT_EQ(send_retry(*injector, err), CanStatus::kOk);
   ASSERT_EQ(b->receive(f, 1000 * kMs), CanStatus::kOk);
   EXPECT_TRUE(f.raw.can_id & CAN_ERR_RESTARTED);
   EXPECT_EQ(b->status().state, BusState::kErrorActive);
-  EXPECT_EQ(b->send(classic(0x100, 1)), CanStatus::kOk);
+  EXPECT_EQ(send_retry(*b, classic(0x100, 1)), CanStatus::kOk);
 }
 
-// With a tiny txqueuelen (VM run with STRIDER_CAN_SMALL_TXQ=1) a burst may hit ENOBUFS; every
-// refused frame must come back as kNoBuffer (never an I/O error or a throw), be counted, and the
-// socket must keep working. Without the variable the burst must pass without loss.
+// With a tiny, slowly drained txqueue (VM run with STRIDER_CAN_SMALL_TXQ=1: txqueuelen 1 drained
+// at 1000 frames/s) a burst must hit ENOBUFS; every refused frame must come back as kNoBuffer
+// (never an I/O error or a throw), be counted, and the socket must keep working. Without the
+// variable vcan sends instantly and the burst must pass without loss.
 TEST(SocketCan, NoBufferIsCountedAndNotFatal) {
   const bool small_txq = std::getenv("STRIDER_CAN_SMALL_TXQ") != nullptr &&
                          std::string(std::getenv("STRIDER_CAN_SMALL_TXQ")) == "1";
@@ -176,14 +188,14 @@ TEST(SocketCan, NoBufferIsCountedAndNotFatal) {
   EXPECT_EQ(a->status().counters.tx_no_buffer, no_buffer);
   EXPECT_EQ(a->status().counters.tx_frames, ok);
   EXPECT_EQ(a->status().counters.io_errors, 0u);
-  if (!small_txq) {
+  if (small_txq) {
+    EXPECT_GT(no_buffer, 0u);
+  } else {
     EXPECT_EQ(no_buffer, 0u);
   }
   // Still usable afterwards.
   drain(*b);
-  CanStatus s = CanStatus::kNoBuffer;
-  for (int i = 0; i < 1000 && s == CanStatus::kNoBuffer; ++i) s = a->send(classic(0x555, 5));
-  ASSERT_EQ(s, CanStatus::kOk);
+  ASSERT_EQ(send_retry(*a, classic(0x555, 5)), CanStatus::kOk);
   CanFrame f;
   bool seen = false;
   while (!seen && b->receive(f, 1000 * kMs) == CanStatus::kOk) seen = f.id() == 0x555;
