@@ -68,6 +68,11 @@ class PlantSim {
   /// Read-only MuJoCo access (tests compare against it).
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
+  /// Base link CoM in B, m (the scenario files' disturbance point).
+  Eigen::Vector3d base_com_B() const {
+    return Eigen::Vector3d(model_->body_ipos[3 * base_body_], model_->body_ipos[3 * base_body_ + 1],
+                           model_->body_ipos[3 * base_body_ + 2]);
+  }
   /// Total robot mass, kg (after base_mass_scale).
   double total_mass_kg() const;
 

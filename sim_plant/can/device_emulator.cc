@@ -1,0 +1,247 @@
+#include "sim_plant/can/device_emulator.h"
+
+#include <stdexcept>
+
+#include "drivers/protocol/cia408.h"
+#include "drivers/protocol/codecs.h"
+
+namespace strider::plant {
+namespace {
+
+using protocol::NmtCommandCode;
+using protocol::NmtState;
+namespace cia408 = protocol::cia408;
+
+template <class Names>
+int index_of(const Names& names, const std::string& name) {
+  for (int i = 0; i < static_cast<int>(names.size()); ++i)
+    if (names[i] == name) return i;
+  return -1;
+}
+
+}  // namespace
+
+DeviceEmulator::DeviceEmulator(const protocol::CanMap& map, std::vector<can::CanBus*> buses,
+                               const EmulatorOptions& options)
+    : map_(map), buses_(std::move(buses)), options_(options), nodes_(map.nodes.size()) {
+  if (buses_.size() != map_.buses.size()) throw std::runtime_error("DeviceEmulator: one open bus per CAN map bus needed");
+  std::array<bool, kNumHydraulic> hyd{};
+  std::array<bool, kNumAnkles> ank{};
+  for (std::size_t i = 0; i < map_.nodes.size(); ++i) {
+    const auto& spec = map_.nodes[i];
+    if (spec.kind == protocol::NodeKind::kValve) {
+      nodes_[i].plant_index = index_of(robot::kHydraulicJointNames, spec.name);
+      if (nodes_[i].plant_index < 0) throw std::runtime_error("CAN map: valve node '" + spec.name + "' is not a hydraulic joint");
+      hyd[nodes_[i].plant_index] = true;
+    } else if (spec.kind == protocol::NodeKind::kFootMotor) {
+      nodes_[i].plant_index = index_of(robot::kFootMotorJointNames, spec.name);
+      if (nodes_[i].plant_index < 0) throw std::runtime_error("CAN map: foot node '" + spec.name + "' is not an ankle");
+      ank[nodes_[i].plant_index] = true;
+    }
+  }
+  for (int i = 0; i < kNumHydraulic; ++i)
+    if (!hyd[i]) throw std::runtime_error("CAN map: no valve node for " + std::string(robot::kHydraulicJointNames[i]));
+  for (int i = 0; i < kNumAnkles; ++i)
+    if (!ank[i]) throw std::runtime_error("CAN map: no foot node for " + std::string(robot::kFootMotorJointNames[i]));
+}
+
+void DeviceEmulator::start(double t_s) {
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    nodes_[i].nmt = NmtState::kBootUp;
+    can::CanFrame f;
+    if (protocol::encode(protocol::HeartbeatMsg{NmtState::kBootUp}, map_.nodes[i].node_id, f) == protocol::CodecError::kOk)
+      send(static_cast<int>(i), f);
+    nodes_[i].nmt = NmtState::kPreOperational;
+  }
+  last_controller_heartbeat_s_ = t_s;
+  next_heartbeat_s_ = t_s + options_.heartbeat_period_s;
+  update_commands();
+}
+
+void DeviceEmulator::send(int node, can::CanFrame& f) {
+  Node& n = nodes_[node];
+  if (n.silent) return;
+  if (n.garbage) {
+    for (unsigned k = 0; k < f.raw.len; ++k) {
+      garbage_state_ = garbage_state_ * 1664525u + 1013904223u;  // LCG: deterministic garbage
+      f.raw.data[k] = static_cast<uint8_t>(garbage_state_ >> 24);
+    }
+  }
+  buses_[map_.nodes[node].bus]->send(f);
+}
+
+int DeviceEmulator::poll(double t_s, int sync_bus) {
+  int syncs = 0;
+  can::CanFrame f;
+  for (int b = 0; b < static_cast<int>(buses_.size()); ++b)
+    while (buses_[b]->poll(f) == can::CanStatus::kOk) handle(b, f, t_s, syncs, sync_bus);
+  update_commands();
+  return syncs;
+}
+
+int DeviceEmulator::wait(double t_s, int bus, int64_t timeout_ns) {
+  int syncs = 0;
+  can::CanFrame f;
+  if (buses_[bus]->receive(f, timeout_ns) == can::CanStatus::kOk) handle(bus, f, t_s, syncs, bus);
+  return syncs + poll(t_s, bus);
+}
+
+void DeviceEmulator::handle(int bus, const can::CanFrame& f, double t_s, int& syncs, int sync_bus) {
+  if (f.is_error() || f.is_rtr() || f.is_extended()) return;
+  const uint32_t id = f.id();
+  if (id == 0x000) {  // NMT
+    protocol::NmtMsg m;
+    if (protocol::decode(f, m) != protocol::CodecError::kOk) return;
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      if (map_.nodes[i].bus != bus || (m.node_id != 0 && m.node_id != map_.nodes[i].node_id)) continue;
+      Node& n = nodes_[i];
+      switch (m.command) {
+        case NmtCommandCode::kStart: n.nmt = NmtState::kOperational; break;
+        case NmtCommandCode::kStop: n.nmt = NmtState::kStopped; break;
+        case NmtCommandCode::kEnterPreOperational: n.nmt = NmtState::kPreOperational; break;
+        case NmtCommandCode::kResetNode:
+        case NmtCommandCode::kResetCommunication: {
+          n = Node{NmtState::kBootUp, 0, false, n.silent, n.garbage, n.plant_index, 0.0};
+          can::CanFrame hb;
+          if (protocol::encode(protocol::HeartbeatMsg{NmtState::kBootUp}, map_.nodes[i].node_id, hb) ==
+              protocol::CodecError::kOk)
+            send(static_cast<int>(i), hb);
+          n.nmt = NmtState::kPreOperational;
+          break;
+        }
+      }
+    }
+    return;
+  }
+  if (id == 0x080) {  // SYNC
+    protocol::SyncMsg m;
+    if (protocol::decode(f, m) != protocol::CodecError::kOk) return;
+    if (bus == sync_bus) {
+      ++syncs;
+      sync_counter_ = m.counter;
+    }
+    on_sync(bus, m.counter);
+    return;
+  }
+  if (id == 0x700u + map_.controller_node_id) {  // controller heartbeat
+    protocol::HeartbeatMsg m;
+    if (protocol::decode(f, map_.controller_node_id, m) != protocol::CodecError::kOk) return;
+    last_controller_heartbeat_s_ = t_s;
+    for (auto& n : nodes_) n.heartbeat_lost = false;
+    return;
+  }
+  for (const auto& leg : map_.legs) {  // leg command (multicast RPDO)
+    if (leg.bus != bus || id != 0x200u + leg.group_id) continue;
+    protocol::LegCommand m;
+    if (protocol::decode(f, leg.group_id, m) != protocol::CodecError::kOk) return;
+    for (int s = 0; s < protocol::kValvesPerLeg; ++s) {
+      Node& n = nodes_[leg.valve_nodes[s]];
+      n.spool = m.valve[s].spool_setpoint;
+      n.control_word = m.valve[s].control_word;
+      commands_.tau_des_Nm[n.plant_index] = m.valve[s].tau_des_Nm;
+    }
+    Node& foot = nodes_[leg.foot_node];
+    foot.spool = m.foot.tau_cmd_Nm;
+    foot.control_word = m.foot.control_word;
+    return;
+  }
+}
+
+uint16_t DeviceEmulator::status_word(const Node& n) const {
+  uint16_t w = static_cast<uint16_t>(n.control_word & (cia408::kStsDisable | cia408::kStsHold | cia408::kStsDeviceMode));
+  cia408::DeviceState st = cia408::DeviceState::kDisabled;
+  if (n.heartbeat_lost) {
+    w |= cia408::kStsHeartbeatLost | cia408::kStsFault;
+    st = cia408::DeviceState::kFaultHold;
+  } else {
+    w |= cia408::kStsReady;
+    if ((n.control_word & cia408::kCtlDisable) != 0)
+      st = (n.control_word & cia408::kCtlActive) == cia408::kCtlActive ? cia408::DeviceState::kDeviceModeActive
+                                                                         : cia408::DeviceState::kHold;
+  }
+  return cia408::with_state(w, st);
+}
+
+void DeviceEmulator::on_sync(int bus, uint8_t counter) {
+  const SensorReadings& s = sensors_;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const auto& spec = map_.nodes[i];
+    Node& n = nodes_[i];
+    if (spec.bus != bus || n.nmt != NmtState::kOperational) continue;
+    can::CanFrame f;
+    protocol::CodecError e = protocol::CodecError::kNotFinite;
+    if (spec.kind == protocol::NodeKind::kValve) {
+      const int j = n.plant_index;
+      protocol::ValveFeedback m{s.q_rad[j], s.qd_rad_s[j], s.p_A_Pa[j], s.p_B_Pa[j], commands_.spool[j], status_word(n), counter};
+      e = protocol::encode(m, spec.node_id, f);
+    } else if (spec.kind == protocol::NodeKind::kFootMotor) {
+      const int j = n.plant_index;
+      protocol::FootFeedback m{s.ankle_q_rad[j], s.ankle_qd_rad_s[j], commands_.ankle_tau_Nm[j], status_word(n), counter};
+      e = protocol::encode(m, spec.node_id, f);
+    } else {
+      protocol::ImuFeedback m;
+      m.q_WI_wxyz = {s.quat_WB.w(), s.quat_WB.x(), s.quat_WB.y(), s.quat_WB.z()};
+      for (int k = 0; k < 3; ++k) {
+        m.w_WI_I_radps[k] = s.gyro_B_radps[k];
+        m.a_I_mps2[k] = s.f_B_mps2[k];
+      }
+      m.status_word = status_word(n);
+      m.counter = counter;
+      e = protocol::encode(m, spec.node_id, f);
+    }
+    // kOutOfRange: saturated but valid; kNotFinite: do not send.
+    if (e == protocol::CodecError::kOk || e == protocol::CodecError::kOutOfRange) send(static_cast<int>(i), f);
+  }
+}
+
+void DeviceEmulator::service(double t_s) {
+  if (t_s + 1e-12 >= next_heartbeat_s_) {
+    next_heartbeat_s_ += options_.heartbeat_period_s;
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      can::CanFrame f;
+      if (protocol::encode(protocol::HeartbeatMsg{nodes_[i].nmt}, map_.nodes[i].node_id, f) == protocol::CodecError::kOk)
+        send(static_cast<int>(i), f);
+    }
+  }
+  // Controller heartbeat consumer: operational nodes go to their fail-safe on their own.
+  if (t_s - last_controller_heartbeat_s_ > options_.heartbeat_timeout_s) {
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      Node& n = nodes_[i];
+      if (n.heartbeat_lost || n.nmt != NmtState::kOperational) continue;
+      n.heartbeat_lost = true;
+      can::CanFrame f;
+      if (protocol::encode(protocol::EmcyMsg{0x8130, 0x11, 1}, map_.nodes[i].node_id, f) == protocol::CodecError::kOk)
+        send(static_cast<int>(i), f);
+    }
+  }
+  update_commands();
+}
+
+void DeviceEmulator::update_commands() {
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const Node& n = nodes_[i];
+    const bool active = n.nmt == NmtState::kOperational && !n.heartbeat_lost &&
+                        (n.control_word & cia408::kCtlActive) == cia408::kCtlActive;
+    const auto kind = map_.nodes[i].kind;
+    if (kind == protocol::NodeKind::kValve) {
+      commands_.spool[n.plant_index] = active ? n.spool : 0.0;  // fail-safe: spool centred
+      if (!active) commands_.tau_des_Nm[n.plant_index] = 0.0;
+    } else if (kind == protocol::NodeKind::kFootMotor) {
+      commands_.ankle_tau_Nm[n.plant_index] = active ? n.spool : 0.0;  // fail-safe: limp
+    }
+  }
+}
+
+void DeviceEmulator::set_silent(const std::string& node, bool on) {
+  const int i = map_.find_node(node);
+  if (i < 0) throw std::runtime_error("DeviceEmulator: no node '" + node + "'");
+  nodes_[i].silent = on;
+}
+
+void DeviceEmulator::set_garbage(const std::string& node, bool on) {
+  const int i = map_.find_node(node);
+  if (i < 0) throw std::runtime_error("DeviceEmulator: no node '" + node + "'");
+  nodes_[i].garbage = on;
+}
+
+}  // namespace strider::plant

@@ -1,0 +1,89 @@
+#pragma once
+// CAN device emulation of the robot's nodes (config/can/can_map.yaml) on top of a
+// PlantSim: valve nodes, foot motors and the IMU answer as the real devices would.
+//  - NMT (CiA 301): boot-up heartbeat, pre-operational; Start -> operational; Stop; resets.
+//  - Heartbeat producer every heartbeat_period_s; controller heartbeat (0x700 + controller
+//    id) consumed: when it stops for heartbeat_timeout_s a node goes to its fail-safe
+//    (spool 0 / motor torque 0), sets kStsHeartbeatLost and sends EMCY 0x8130 once.
+//  - Valve nodes follow CiA 408 (cia408.h): the spool set-point of the leg command is used
+//    only when operational and the control word is kCtlActive (DEVICE MODE ACTIVE);
+//    otherwise HOLD / disabled -> spool 0.
+//  - On SYNC each operational node sends its TPDO1 (feedback) from the plant's sensors.
+//  - Fault tests: a node can be silenced or made to send garbage payloads.
+// poll()/on_sync() are allocation-free after construction.
+#include <array>
+#include <vector>
+
+#include "drivers/can/can_bus.h"
+#include "drivers/protocol/can_map.h"
+#include "drivers/protocol/messages.h"
+#include "sim_plant/plant/plant_types.h"
+
+namespace strider::plant {
+
+struct EmulatorOptions {
+  double heartbeat_period_s = 0.1;     ///< node heartbeat producer period
+  double heartbeat_timeout_s = 0.1;    ///< controller heartbeat consumer time-out
+};
+
+class DeviceEmulator {
+ public:
+  /// `buses[i]` is the open bus for map.buses[i] (not owned). Throws on a map that does not
+  /// name every plant joint. Sends nothing until start(t).
+  DeviceEmulator(const protocol::CanMap& map, std::vector<can::CanBus*> buses, const EmulatorOptions& options = {});
+
+  /// Power-on at t_s: every node sends its boot-up heartbeat and enters pre-operational.
+  void start(double t_s);
+
+  /// Handle every pending frame on every bus at plant time t_s. Returns the number of SYNC
+  /// frames seen on bus `sync_bus` (the lockstep clock); sync_counter() is the last one.
+  int poll(double t_s, int sync_bus = 0);
+  /// Wait up to timeout_ns for a frame on bus `bus`, then poll(). Returns SYNCs seen on it.
+  int wait(double t_s, int bus, int64_t timeout_ns);
+
+  /// Producer heartbeats and the controller-heartbeat watchdog at time t_s.
+  void service(double t_s);
+
+  /// Commands for the plant from the latest leg commands, fail-safe applied.
+  const ActuatorCommands& commands() const { return commands_; }
+
+  /// Fault injection: node (by name) silent, or sending random payloads in its frames.
+  void set_silent(const std::string& node, bool on);
+  void set_garbage(const std::string& node, bool on);
+
+  /// Feed the sensor readings the next SYNC answers with (call after each plant step).
+  void set_sensors(const SensorReadings& s) { sensors_ = s; }
+
+  protocol::NmtState nmt_state(int node) const { return nodes_[node].nmt; }
+  uint8_t sync_counter() const { return sync_counter_; }
+  const protocol::CanMap& map() const { return map_; }
+
+ private:
+  struct Node {
+    protocol::NmtState nmt = protocol::NmtState::kBootUp;
+    uint16_t control_word = 0;
+    bool heartbeat_lost = false;
+    bool silent = false;
+    bool garbage = false;
+    int plant_index = -1;   ///< hydraulic joint, ankle index, or -1 (IMU)
+    double spool = 0.0;     ///< latest valve set-point / motor torque
+  };
+  void handle(int bus, const can::CanFrame& f, double t_s, int& syncs, int sync_bus);
+  void on_sync(int bus, uint8_t counter);
+  void send(int node, can::CanFrame& f);
+  void update_commands();
+  uint16_t status_word(const Node& n) const;
+
+  protocol::CanMap map_;
+  std::vector<can::CanBus*> buses_;
+  EmulatorOptions options_;
+  std::vector<Node> nodes_;
+  ActuatorCommands commands_{};
+  SensorReadings sensors_{};
+  double last_controller_heartbeat_s_ = 0.0;
+  double next_heartbeat_s_ = 0.0;
+  uint8_t sync_counter_ = 0;
+  uint32_t garbage_state_ = 0x12345678u;
+};
+
+}  // namespace strider::plant
