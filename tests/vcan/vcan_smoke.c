@@ -91,6 +91,7 @@ static ssize_t recv_frame(int s, struct canfd_frame *frame, int wait_ms) {
 }
 
 static void check_raw_to_raw_with_filter(void) {
+  int before = g_failures;
   int tx = open_raw(0), rx = open_raw(0);
   filter_only(rx, 0x123);
   struct can_frame other = {.can_id = 0x321, .can_dlc = 1, .data = {0x55}};
@@ -108,7 +109,7 @@ static void check_raw_to_raw_with_filter(void) {
   CHECK(n == 0, "filtered socket received another frame, id 0x%X", (unsigned)got.can_id);
   close(tx);
   close(rx);
-  printf("raw -> raw with ID filter: %s\n", g_failures ? "FAILED" : "ok");
+  printf("raw -> raw with ID filter: %s\n", g_failures > before ? "FAILED" : "ok");
 }
 
 static void check_fd_frame(void) {
