@@ -162,7 +162,7 @@ int run(const Args& a) {
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  emu.set_sensors(sim.sensors());
+  emu.set_sensors(sim.sensors(), sim.truth().spool);
   emu.start(sim.time_s());
   std::fprintf(stderr, "strider-plant: ready (%s clock, %s actuators)\n", a.clock.c_str(),
                opt.actuator == plant::ActuatorKind::kHydraulic ? "hydraulic" : "ideal");
@@ -172,7 +172,7 @@ int run(const Args& a) {
       std::fprintf(stderr, "strider-plant: numerical fault at t = %.3f s\n", sim.time_s());
       return false;
     }
-    emu.set_sensors(sim.sensors());
+    emu.set_sensors(sim.sensors(), sim.truth().spool);
     emu.service(sim.time_s());
     if (truth) truth->write(sim.truth());
     return true;

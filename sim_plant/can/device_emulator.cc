@@ -172,7 +172,7 @@ void DeviceEmulator::on_sync(int bus, uint8_t counter) {
     protocol::CodecError e = protocol::CodecError::kNotFinite;
     if (spec.kind == protocol::NodeKind::kValve) {
       const int j = n.plant_index;
-      protocol::ValveFeedback m{s.q_rad[j], s.qd_rad_s[j], s.p_A_Pa[j], s.p_B_Pa[j], commands_.spool[j], status_word(n), counter};
+      protocol::ValveFeedback m{s.q_rad[j], s.qd_rad_s[j], s.p_A_Pa[j], s.p_B_Pa[j], spool_measured_[j], status_word(n), counter};
       e = protocol::encode(m, spec.node_id, f);
     } else if (spec.kind == protocol::NodeKind::kFootMotor) {
       const int j = n.plant_index;

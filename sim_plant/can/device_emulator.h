@@ -51,8 +51,12 @@ class DeviceEmulator {
   void set_silent(const std::string& node, bool on);
   void set_garbage(const std::string& node, bool on);
 
-  /// Feed the sensor readings the next SYNC answers with (call after each plant step).
-  void set_sensors(const SensorReadings& s) { sensors_ = s; }
+  /// Feed the sensor readings and the valves' spool positions (LVDT, normalised) the next
+  /// SYNC answers with (call after each plant step).
+  void set_sensors(const SensorReadings& s, const std::array<double, kNumHydraulic>& spool_measured) {
+    sensors_ = s;
+    spool_measured_ = spool_measured;
+  }
 
   protocol::NmtState nmt_state(int node) const { return nodes_[node].nmt; }
   uint8_t sync_counter() const { return sync_counter_; }
@@ -80,6 +84,7 @@ class DeviceEmulator {
   std::vector<Node> nodes_;
   ActuatorCommands commands_{};
   SensorReadings sensors_{};
+  std::array<double, kNumHydraulic> spool_measured_{};
   double last_controller_heartbeat_s_ = 0.0;
   double next_heartbeat_s_ = 0.0;
   uint8_t sync_counter_ = 0;

@@ -142,6 +142,8 @@ TEST_F(PlantOnBus, JointsPressuresAndImuRespondLikeTheRobot) {
   // the right one the other way for 60 ms.
   for (int k = 0; k < 60; ++k) cycle(true, {{"l_knee", 0.1}, {"r_knee", -0.1}});
   const auto l1 = valve_[node_id("l_knee")], r1 = valve_[node_id("r_knee")];
+  EXPECT_NEAR(l1.spool_actual, 0.1, 0.01);  // measured spool reached the set-point
+  EXPECT_NEAR(r1.spool_actual, -0.1, 0.01);
   EXPECT_GT(l1.pos_rad, l0.pos_rad + 0.01);
   EXPECT_LT(r1.pos_rad, r0.pos_rad - 0.01);
   EXPECT_GT(l1.p_A_Pa - l1.p_B_Pa, l0.p_A_Pa - l0.p_B_Pa);  // A side pressurised
@@ -157,7 +159,9 @@ TEST_F(PlantOnBus, ValvesGoFailSafeWhenControllerHeartbeatStops) {
   // No heartbeat for 150 ms of plant time (timeout 100 ms).
   for (int k = 0; k < 150; ++k) cycle(false, {{"l_knee", 0.3}});
   EXPECT_NE(valve_[knee].status_word & protocol::cia408::kStsHeartbeatLost, 0);
-  EXPECT_EQ(valve_[knee].spool_actual, 0.0);  // fail-safe spool despite the 0.3 set-point
+  // Fail-safe spool despite the 0.3 set-point: the 200 Hz spool has centred within
+  // ~50 ms of the time-out (e^-6 of its travel), so < 0.01.
+  EXPECT_NEAR(valve_[knee].spool_actual, 0.0, 0.01);
   EXPECT_GE(emcy_[knee], 1);
 }
 
