@@ -130,11 +130,12 @@ void DenseQp::Workspace::solve() {
   if (!identity_z) {
     eq_qr.input(n, n_eq) = p.A_eq.transpose();
     r = eq_qr.factor_input(settings.rank_tolerance);
-    eq_qr.form_q(Q);
-    auto c = tmp_n.head(r);
+    eq_qr.form_q(Q, r);  // only Z = Q2 is needed as a matrix
+    auto c = x0.head(n);
+    c.setZero();
     for (int j = 0; j < r; ++j) c(j) = p.b_eq(eq_qr.perm(j));
-    eq_qr.solve_r11_transpose(c);
-    x0.head(n).noalias() = Q.topLeftCorner(n, r) * c;
+    eq_qr.solve_r11_transpose(c.head(r));
+    eq_qr.apply_q(c);  // x0 = Q1 R11^-T (P'b)_1 = Q [w; 0]
     // Dependent rows must agree with the independent ones, else the equalities are inconsistent.
     for (int i = 0; i < n_eq; ++i) {
       const double res = p.A_eq.row(i).dot(x0.head(n)) - p.b_eq(i);

@@ -161,7 +161,7 @@ const HqpResult& HierarchicalQp::solve() {
       qr_.input(nz, m) = AZ.transpose();
       const int k = qr_.factor_input(settings_.rank_tolerance);
       if (k > 0) {
-        qr_.form_q(Q_);
+        qr_.form_q(Q_, k);
         const int nz_next = nz - k;
         for (int j = 0; j < nz_next; ++j) Z_next_.col(j).head(n).noalias() = Z * Q_.col(k + j).head(nz);
         Z_.swap(Z_next_);  // swaps storage pointers: no allocation

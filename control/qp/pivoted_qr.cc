@@ -11,6 +11,7 @@ PivotedQr::PivotedQr(int max_rows, int max_cols) {
   qr_.setZero(max_rows, max_cols);
   tau_.setZero(max_cols);
   colnorm_.setZero(max_cols);
+  colnorm_ref_.setZero(max_cols);
   perm_.setZero(max_cols);
 }
 
@@ -33,24 +34,36 @@ int PivotedQr::factor_input(double rank_tol) {
   double first_norm = -1.0;
   rank_ = 0;
   reflectors_ = 0;
+  // Squared column norms, downdated after each reflector and recomputed when cancellation
+  // has eaten more than 99 % of the value they were last computed from.
+  for (int j = 0; j < n; ++j) {
+    colnorm_(j) = qr_.col(j).head(m).squaredNorm();
+    colnorm_ref_(j) = colnorm_(j);
+  }
   for (int k = 0; k < kmax; ++k) {
-    // Pivot: the remaining column of largest norm (norms recomputed exactly; sizes are small).
+    // Pivot: the remaining column of largest norm.
     int best = k;
-    double best_norm = -1.0;
+    double best_sq = -1.0;
     for (int j = k; j < n; ++j) {
-      const double s = qr_.col(j).segment(k, m - k).norm();
-      colnorm_(j) = s;
-      if (s > best_norm) {
-        best_norm = s;
+      if (colnorm_(j) <= 1e-2 * colnorm_ref_(j)) {
+        colnorm_(j) = qr_.col(j).segment(k, m - k).squaredNorm();
+        colnorm_ref_(j) = colnorm_(j);
+      }
+      if (colnorm_(j) > best_sq) {
+        best_sq = colnorm_(j);
         best = j;
       }
     }
-    if (first_norm < 0.0) first_norm = best_norm;
-    if (best_norm <= rank_tol * first_norm || best_norm == 0.0) break;
+    // Exact norm of the chosen column (the downdated value only ranks the candidates).
     if (best != k) {
       qr_.col(k).head(m).swap(qr_.col(best).head(m));
       std::swap(perm_(k), perm_(best));
+      std::swap(colnorm_(k), colnorm_(best));
+      std::swap(colnorm_ref_(k), colnorm_ref_(best));
     }
+    const double best_norm = qr_.col(k).segment(k, m - k).norm();
+    if (first_norm < 0.0) first_norm = best_norm;
+    if (best_norm <= rank_tol * first_norm || best_norm == 0.0) break;
     // Householder reflector H = I - tau v v' with v(0) = 1 mapping column k to beta e_1.
     const double x0 = qr_(k, k);
     const double beta = (x0 >= 0.0) ? -best_norm : best_norm;
@@ -64,6 +77,7 @@ int PivotedQr::factor_input(double rank_tol) {
       const double w = qr_(k, j) + qr_.col(k).segment(k + 1, m - k - 1).dot(qr_.col(j).segment(k + 1, m - k - 1));
       qr_(k, j) -= tau * w;
       qr_.col(j).segment(k + 1, m - k - 1) -= (tau * w) * qr_.col(k).segment(k + 1, m - k - 1);
+      colnorm_(j) = std::max(colnorm_(j) - qr_(k, j) * qr_(k, j), 0.0);
     }
     ++rank_;
     ++reflectors_;
@@ -81,12 +95,13 @@ inline void apply_reflector(const Eigen::MatrixXd& qr, const Eigen::VectorXd& ta
 }
 }  // namespace
 
-void PivotedQr::form_q(Eigen::Ref<Eigen::MatrixXd> Q_out) const {
+void PivotedQr::form_q(Eigen::Ref<Eigen::MatrixXd> Q_out, int first_col) const {
   const int m = rows_;
   auto Q = Q_out.topLeftCorner(m, m);
-  Q.setIdentity();
-  // Q = H_0 ... H_{k-1} I: apply reflectors right to left to each column.
-  for (int j = 0; j < m; ++j) {
+  // Q = H_0 ... H_{k-1} I: apply reflectors right to left to each wanted column.
+  for (int j = first_col; j < m; ++j) {
+    Q.col(j).setZero();
+    Q(j, j) = 1.0;
     for (int k = reflectors_ - 1; k >= 0; --k) {
       if (k > j) continue;  // H_k (support k..m-1) leaves e_j unchanged for j < k
       apply_reflector(qr_, tau_, k, m, Q.col(j));

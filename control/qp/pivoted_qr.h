@@ -27,9 +27,9 @@ class PivotedQr {
   int cols() const { return cols_; }
   int rank() const { return rank_; }
 
-  /// Q = H_0 H_1 ... H_{k-1} written into the leading rows x rows block of Q_out (Q_out must be
-  /// at least rows x rows). Real-time safe.
-  void form_q(Eigen::Ref<Eigen::MatrixXd> Q_out) const;
+  /// Columns first_col..rows-1 of Q = H_0 H_1 ... H_{k-1}, written into the same columns of
+  /// Q_out (at least rows x rows); other columns untouched. Real-time safe.
+  void form_q(Eigen::Ref<Eigen::MatrixXd> Q_out, int first_col = 0) const;
 
   /// out = Q' v (rows). In place allowed (out may alias v). Real-time safe.
   void apply_qt(Eigen::Ref<Eigen::VectorXd> v) const;
@@ -49,7 +49,8 @@ class PivotedQr {
  private:
   Eigen::MatrixXd qr_;       // max_rows x max_cols: R above the diagonal, reflectors below
   Eigen::VectorXd tau_;      // max_cols reflector coefficients
-  Eigen::VectorXd colnorm_;  // max_cols running column norms
+  Eigen::VectorXd colnorm_;      // max_cols downdated squared column norms
+  Eigen::VectorXd colnorm_ref_;  // max_cols squared norms at their last exact computation
   Eigen::VectorXi perm_;     // max_cols
   int rows_ = 0;
   int cols_ = 0;
