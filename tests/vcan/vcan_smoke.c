@@ -85,8 +85,8 @@ static void filter_only(int s, canid_t id) {
 /* Reads one frame (classic or FD) within wait_ms; returns bytes read, 0 on timeout. */
 static ssize_t recv_frame(int s, struct canfd_frame *frame, int wait_ms) {
   struct pollfd p = {.fd = s, .events = POLLIN};
-  if (poll(&p, 1, wait_ms) <= 0) return 0;
   memset(frame, 0, sizeof(*frame));
+  if (poll(&p, 1, wait_ms) <= 0) return 0;
   return read(s, frame, sizeof(*frame));
 }
 
