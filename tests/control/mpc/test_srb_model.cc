@@ -7,21 +7,13 @@
 #include <random>
 
 #include "control/mpc/srb_model.h"
+#include "tests/control/mpc/srb_test_util.h"
 
 namespace strider::mpc {
 namespace {
 
-Eigen::Matrix3d rot_zyx(const Eigen::Vector3d& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
-// ZYX angles of a rotation (pitch in (-pi/2, pi/2)).
-Eigen::Vector3d zyx_of(const Eigen::Matrix3d& R) {
-  return {std::atan2(R(2, 1), R(2, 2)), -std::asin(R(2, 0)), std::atan2(R(1, 0), R(0, 0))};
-}
+using test_util::rot_zyx;
+using test_util::zyx_of;
 
 TEST(SrbModel, EulerRateMapMatchesFiniteDifferenceOfRotation) {
   std::mt19937 rng(7);

@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "control/mpc/srb_mpc.h"
+#include "tests/control/mpc/srb_test_util.h"
 
 namespace strider::mpc {
 namespace {
@@ -20,9 +21,7 @@ struct Body {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero(), w_W = Eigen::Vector3d::Zero(), v_W = Eigen::Vector3d::Zero();
 };
 
-Eigen::Vector3d zyx_of(const Eigen::Matrix3d& R) {
-  return {std::atan2(R(2, 1), R(2, 2)), -std::asin(R(2, 0)), std::atan2(R(1, 0), R(0, 0))};
-}
+using test_util::zyx_of;
 
 // Semi-implicit Euler on SO(3) x R^3: I_W w_dot = M - w x (I_W w), m v_dot = F - m g e_z.
 void step(const MpcSettings& s, const std::array<Eigen::Vector3d, 2>& feet, const InputVector& u,
