@@ -125,6 +125,7 @@ const HqpResult& HierarchicalQp::solve() {
       r = lv.b;
       r.noalias() -= lv.A * x_.head(n);
       DenseQp& qp = qp_[i];
+      qp.settings() = settings_.level;  // settings() may have been edited since construction
       const int rows_in = first ? n_in_ : n_in_ + nb;
       qp.resize(nz, 0, rows_in);
       QpProblem& p = qp.problem();

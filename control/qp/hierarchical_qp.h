@@ -70,7 +70,7 @@ class HierarchicalQp {
   const HqpResult& result() const { return result_; }
   /// Forget every level's previous active set (next solve starts cold). Real-time safe.
   void reset_warm_start();
-  HqpSettings& settings() { return settings_; }
+  HqpSettings& settings() { return settings_; }  ///< edits apply from the next solve()
 
  private:
   HqpSettings settings_;
