@@ -1,0 +1,59 @@
+#pragma once
+// Every tunable of the cascade controller in one place (loaded from
+// config/controller/*.yaml by load_controller_settings). Units SI.
+#include <Eigen/Core>
+
+#include "control/estimation/contact_force_estimator.h"
+#include "control/estimation/state_estimator.h"
+#include "control/gait/foot_placement.h"
+#include "control/gait/gait_settings.h"
+#include "control/gait/swing_trajectory.h"
+#include "control/mpc/mpc_settings.h"
+#include "control/thoc/thoc_settings.h"
+
+namespace strider::controller {
+
+/// Which lower layer maps the MPC wrenches to joint torques.
+enum class LowerLayer { kThoc, kJacobianTranspose };  ///< mpc_thoc | lmpc (the paper's LMPC baseline)
+
+/// LMPC baseline: stance tau = -J_ca' f_mpc + h_a, swing leg PD in task space (docs/controller.md).
+struct LmpcSettings {
+  Eigen::Vector3d kp_swing{900.0, 900.0, 900.0};   ///< task-space stiffness per unit mass, 1/s^2
+  Eigen::Vector3d kd_swing{60.0, 60.0, 60.0};      ///< 1/s
+  double swing_effective_mass_kg = 3.0;            ///< scales the task PD into a force, kg
+};
+
+/// Foot-pitch motor: keeps the strip foot level in swing, limp in stance.
+struct AnkleMotorSettings {
+  double kp_Nm_per_rad = 15.0;
+  double kd_Nm_s_per_rad = 0.4;
+  double max_torque_Nm = 10.0;
+};
+
+struct ControllerSettings {
+  ControllerSettings() {
+    estimator.base.ground_height_m = sole_height_m;  // stance anchor: ankle over the sole
+    foot_placement.k_raibert_s = 0.2;               // docs/controller.md: LIP deadbeat ~0.26 s at T = 0.25 s
+  }
+
+  LowerLayer lower_layer = LowerLayer::kThoc;
+  double servo_period_s = 0.001;   ///< servo + estimation, 1 kHz
+  int thoc_divider = 2;            ///< THOC every 2 servo ticks: 500 Hz
+  int mpc_divider = 10;            ///< MPC every 10 servo ticks: 100 Hz
+  double height_m = 0.75;          ///< default desired base height
+  double sole_height_m = 0.06;     ///< ankle axis above the sole (contact point above the ground)
+  double max_yaw_lead_rad = 0.3;   ///< desired yaw kept within this of the estimate
+  double touchdown_clearance_m = 0.03;  ///< swing contact accepted only this close to the stance foot's height
+  double walk_start_s = 0.5;       ///< stand (double support) this long after reset before stepping
+  mpc::MpcSettings mpc;
+  gait::GaitSettings gait;
+  gait::FootPlacementSettings foot_placement;
+  gait::SwingSettings swing;
+  thoc::ThocSettings thoc;
+  LmpcSettings lmpc;
+  AnkleMotorSettings ankle;
+  estimation::StateEstimatorSettings estimator;
+  estimation::ContactForceSettings contact_force;
+};
+
+}  // namespace strider::controller

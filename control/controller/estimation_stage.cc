@@ -1,0 +1,104 @@
+#include "control/controller/estimation_stage.h"
+
+#include <stdexcept>
+
+#include "control/model/algorithms.h"
+
+namespace strider::controller {
+
+EstimationStage::EstimationStage(const model::Model& model, const robot::RobotConfig& robot,
+                                 const ControllerSettings& settings)
+    : model_(model),
+      robot_(robot),
+      data_(model),
+      estimator_(settings.estimator),
+      contact_{estimation::ContactForceEstimator(settings.contact_force),
+               estimation::ContactForceEstimator(settings.contact_force)} {
+  if (model.n_a != kNumJoints)
+    throw std::invalid_argument(model.source + ": controller model must have 8 joints (ankles locked), has " +
+                                std::to_string(model.n_a));
+  for (int j = 0; j < kNumJoints; ++j)
+    if (model.joint_names[j] != robot::kHydraulicJointNames[j])
+      throw std::invalid_argument(model.source + ": joint " + std::to_string(j) + " is '" + model.joint_names[j] +
+                                  "', expected '" + std::string(robot::kHydraulicJointNames[j]) +
+                                  "' (robot config order)");
+  for (int f = 0; f < kNumFeet; ++f) {
+    frame_[f] = model.frame_id(kContactFrames[f]);
+    if (frame_[f] < 0) throw std::invalid_argument(model.source + ": no frame " + kContactFrames[f]);
+  }
+  q_.setZero(model.nq);
+  u_.setZero(model.nv);
+  Jc_.setZero(4, model.nv);
+}
+
+void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematics& feet, double dt_s) {
+  // Model at the estimated orientation with the base at the origin: frame
+  // positions are p_BF in W, Jacobians world-aligned as f_c is (eq. 8-10).
+  const estimation::BaseState& b = estimator_.state();
+  q_.setZero();
+  q_[3] = b.quat_WB.w();
+  q_[4] = b.quat_WB.x();
+  q_[5] = b.quat_WB.y();
+  q_[6] = b.quat_WB.z();
+  q_.tail(kNumJoints) = s.q_rad;
+  u_.setZero();
+  u_.head<3>() = b.w_WB_W;
+  u_.tail(kNumJoints) = s.qd_rad_s;
+  model::compute_all(model_, data_, q_, u_);
+
+  const Eigen::Matrix3d R_BW = b.R_WB.transpose();
+  for (int f = 0; f < kNumFeet; ++f) {
+    model::contact_jacobian(model_, data_, frame_[f], Jc_);
+    const Eigen::Vector3d p_BF_W = model::frame_pose(model_, data_, frame_[f]).translation();
+    feet[f].p_BF_B = R_BW * p_BF_W;
+    // Joint-rate part only (J_a qdot_a), as the filter expects.
+    feet[f].v_BF_B = R_BW * (Jc_.bottomRows<3>().rightCols<kNumJoints>() * s.qd_rad_s);
+
+    // Contact wrench from the leg's measured torques: J_ca' f = h_a - tau (quasi-static).
+    const int j0 = 4 * f;
+    const Eigen::Matrix4d J_ca_T = Jc_.block<4, 4>(0, 6 + j0).transpose();
+    const Eigen::Vector4d tau_meas = state_.tau_meas_Nm.segment<4>(j0);
+    const Eigen::Vector4d tau_model = data_.h.segment<4>(6 + j0);
+    const estimation::ContactForceEstimate& c = contact_[f].update(J_ca_T, tau_meas, tau_model, dt_s);
+    state_.f_c_est[f] = c.f_c;
+    feet[f].stance_probability = c.probability;
+  }
+}
+
+void EstimationStage::reset(const SensorFrame& s, double base_height_m) {
+  estimation::FeetKinematics feet;
+  estimation::ImuSample imu = s.imu;
+  estimator_.update(imu, feet, 1e-3);  // initialises the orientation from the IMU
+  for (auto& c : contact_) c.reset();
+  update(s, 1e-3);
+  kinematics(s, feet, 1e-3);
+  for (auto& f : feet) f.stance_probability = 1.0;
+  estimator_.reset_base(Eigen::Vector3d(0.0, 0.0, base_height_m), Eigen::Vector3d::Zero(), feet);
+  state_.base = estimator_.state();
+}
+
+const EstimatedState& EstimationStage::update(const SensorFrame& s, double dt_s,
+                                              const estimation::BaseState* base_override) {
+  state_.t_s = s.t_s;
+  state_.q_rad = s.q_rad;
+  state_.qd_rad_s = s.qd_rad_s;
+  state_.ankle_q_rad = s.ankle_q_rad;
+  state_.ankle_qd_rad_s = s.ankle_qd_rad_s;
+  // Joint torque from the chamber pressures: tau = r(q) (p_A A_A - p_B A_B).
+  for (int j = 0; j < kNumJoints; ++j) {
+    const robot::HydraulicActuatorParams& a = robot_.actuators[j];
+    const double force_N = s.p_A_Pa[j] * a.cylinder.area_A_m2() - s.p_B_Pa[j] * a.cylinder.area_B_m2();
+    state_.tau_meas_Nm[j] = a.linkage.moment_arm_m(s.q_rad[j]) * force_N;
+  }
+  estimation::FeetKinematics feet;
+  kinematics(s, feet, dt_s);
+  const estimation::EstimatorStatus st = estimator_.update(s.imu, feet, dt_s);
+  if (st == estimation::EstimatorStatus::kBadInput || st == estimation::EstimatorStatus::kReset) ++bad_ticks_;
+  state_.base = base_override ? *base_override : estimator_.state();
+  for (int f = 0; f < kNumFeet; ++f)
+    state_.p_WA[f] = state_.base.p_WB + state_.base.R_WB * feet[f].p_BF_B;
+  state_.valid = state_.base.valid;
+  return state_;
+}
+
+}  // namespace strider::controller

@@ -1,0 +1,55 @@
+#pragma once
+// Estimation at the servo rate (1 kHz): joint torques from chamber pressures,
+// leg kinematics with the controller model, contact wrenches from the measured
+// torques (eq. 10), then the IMU + leg-kinematics state estimator. Uses only
+// what the robot's sensors report. Construct once; update() is real-time safe.
+#include <array>
+#include <string>
+
+#include "control/controller/controller_settings.h"
+#include "control/controller/stage_types.h"
+#include "control/estimation/contact_force_estimator.h"
+#include "control/estimation/state_estimator.h"
+#include "control/model/data.h"
+#include "control/model/model.h"
+#include "control/robot/robot_config.h"
+
+namespace strider::controller {
+
+/// Contact-point frame names of the controller model (left, right): the ankle centres.
+inline constexpr std::array<const char*, kNumFeet> kContactFrames = {"l_ankle_pitch", "r_ankle_pitch"};
+
+class EstimationStage {
+ public:
+  /// `model` is the controller model (ankles locked); its joint order must match the
+  /// robot config's hydraulic joints. Throws std::invalid_argument otherwise.
+  EstimationStage(const model::Model& model, const robot::RobotConfig& robot, const ControllerSettings& settings);
+
+  /// Start-up: base at the given height over the feet (no motion). Real-time safe.
+  void reset(const SensorFrame& s, double base_height_m);
+
+  /// One servo tick of dt_s. Real-time safe; writes and returns state().
+  /// `base_override` (debugging in simulation only, never on the robot): use this
+  /// base state instead of the filter's; the filter still runs.
+  const EstimatedState& update(const SensorFrame& s, double dt_s,
+                               const estimation::BaseState* base_override = nullptr);
+
+  const EstimatedState& state() const { return state_; }
+  int bad_ticks() const { return bad_ticks_; }
+
+ private:
+  void kinematics(const SensorFrame& s, estimation::FeetKinematics& feet, double dt_s);
+
+  const model::Model& model_;
+  const robot::RobotConfig& robot_;
+  model::Data data_;
+  estimation::StateEstimator estimator_;
+  std::array<estimation::ContactForceEstimator, kNumFeet> contact_;
+  std::array<int, kNumFeet> frame_{};
+  Eigen::VectorXd q_, u_;
+  Eigen::MatrixXd Jc_;
+  EstimatedState state_;
+  int bad_ticks_ = 0;
+};
+
+}  // namespace strider::controller

@@ -1,0 +1,113 @@
+#include "control/controller/planner_stage.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/gait/foot_placement.h"
+#include "control/model/algorithms.h"
+
+namespace strider::controller {
+
+PlannerStage::PlannerStage(const model::Model& model, const ControllerSettings& settings)
+    : model_(model), settings_(settings), data_(model), mpc_(settings.mpc) {
+  q_.setZero(model.nq);
+  u_.setZero(model.nv);
+  // Hip positions in B from the model at the zero pose.
+  q_[3] = 1.0;
+  model::forward_kinematics(model, data_, q_, u_);
+  const char* hips[kNumFeet] = {"l_hip_pitch", "r_hip_pitch"};
+  for (int f = 0; f < kNumFeet; ++f) p_BH_B_[f] = model::frame_pose(model, data_, model.frame_id(hips[f])).translation();
+}
+
+void PlannerStage::reset(const EstimatedState& est) {
+  yaw_des_ = est.base.rpy_rad.z();
+  plan_.valid = false;
+}
+
+const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitScheduler& gait,
+                                    const MotionCommand& cmd) {
+  const ControllerSettings& s = settings_;
+  const estimation::BaseState& b = est.base;
+  const double dt = s.mpc.dt_s;
+
+  // Whole-robot CoM and its velocity at the estimate (the SRB's p and v).
+  q_.head<3>() = b.p_WB;
+  q_[3] = b.quat_WB.w();
+  q_[4] = b.quat_WB.x();
+  q_[5] = b.quat_WB.y();
+  q_[6] = b.quat_WB.z();
+  q_.tail(kNumJoints) = est.q_rad;
+  u_.head<3>() = b.w_WB_W;
+  u_.segment<3>(3) = b.v_WB_W;
+  u_.tail(kNumJoints) = est.qd_rad_s;
+  model::forward_kinematics(model_, data_, q_, u_);
+  model::center_of_mass(model_, data_);
+  const Eigen::Vector3d p_com = data_.p_WCoM;
+  Eigen::Vector3d v_com;
+  v_com.noalias() = data_.J_com * u_;
+  const double com_offset_z = p_com.z() - b.p_WB.z();
+
+  // Desired state: integrate the command in the heading frame (section 4).
+  const bool walking = cmd.mode == Mode::kWalk;
+  const double wz = walking ? cmd.wz_radps : 0.0;
+  yaw_des_ += wz * dt;
+  const double yaw = b.rpy_rad.z();
+  yaw_des_ = yaw + std::clamp(std::remainder(yaw_des_ - yaw, 2.0 * M_PI), -s.max_yaw_lead_rad, s.max_yaw_lead_rad);
+  const double c = std::cos(yaw_des_), sn = std::sin(yaw_des_);
+  const double vx = walking ? cmd.vx_mps : 0.0, vy = walking ? cmd.vy_mps : 0.0;
+  const Eigen::Vector3d v_des(c * vx - sn * vy, sn * vx + c * vy, 0.0);
+
+  in_.state.rpy_rad = b.rpy_rad;
+  in_.state.p_WB_W = p_com;
+  in_.state.w_WB_W = b.w_WB_W;
+  in_.state.v_WB_W = v_com;
+  in_.desired.rpy_rad = Eigen::Vector3d(0.0, 0.0, yaw_des_);
+  in_.desired.p_WB_W = Eigen::Vector3d(p_com.x(), p_com.y(), cmd.height_m + com_offset_z);
+  in_.desired.w_WB_W = Eigen::Vector3d(0.0, 0.0, wz);
+  in_.desired.v_WB_W = v_des;
+
+  // Footholds (eq. 17) for the leg in swing, or the next to swing; stance feet at their contact point.
+  const gait::GaitState& g = gait.state();
+  const double t_stance = s.gait.stance_duration_s;
+  for (int f = 0; f < kNumFeet; ++f) {
+    const bool swinging = g.legs[f].phase == gait::LegPhase::kSwing;
+    const bool next = g.swing_leg < 0 && g.next_swing_leg == f && gait.state().mode == gait::GaitMode::kWalk;
+    if (swinging || next) {
+      gait::FootPlacementInput fp;
+      fp.p_WB_W = p_com;
+      fp.R_WB = b.R_WB;
+      fp.p_BH_B = p_BH_B_[f];
+      fp.v_WB_W = v_com;
+      fp.v_des_W = v_des;
+      fp.w_z_des_radps = wz;
+      fp.height_m = p_com.z();
+      fp.t_stance_s = t_stance;
+      fp.stance_plane_z_m = est.p_WA[1 - f].z() - s.sole_height_m;
+      const gait::FootPlacement hold = gait::plan_foothold(s.foot_placement, fp);
+      plan_.foothold_W[f] = hold.p_WF_des + Eigen::Vector3d(0.0, 0.0, s.sole_height_m);
+    } else {
+      plan_.foothold_W[f] = est.p_WA[f];
+    }
+    in_.p_WF_W[f] = swinging ? plan_.foothold_W[f] : est.p_WA[f];
+  }
+  gait.predict_contacts(dt, s.mpc.horizon_prediction, in_.contacts);
+
+  const mpc::MpcOutput& out = mpc_.update(in_);
+  plan_.t_s = est.t_s;
+  plan_.f_mpc = out.f_c;
+  plan_.mpc_status = static_cast<std::uint8_t>(out.status);
+  plan_.iterations = out.iterations;
+  plan_.solve_time_us = out.solve_time_us;
+  plan_.yaw_des_rad = yaw_des_;
+  plan_.v_des_W = v_des;
+  plan_.base.R_WB_des = Eigen::AngleAxisd(yaw_des_, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  plan_.base.w_WB_W_des = Eigen::Vector3d(0.0, 0.0, wz);
+  plan_.base.wdot_WB_W_des.setZero();
+  plan_.base.z_des_m = cmd.height_m;
+  plan_.base.vz_des_mps = 0.0;
+  plan_.base.az_des_mps2 = 0.0;
+  plan_.valid = out.status == mpc::MpcStatus::kOk;
+  return plan_;
+}
+
+}  // namespace strider::controller

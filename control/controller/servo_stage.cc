@@ -1,0 +1,42 @@
+#include "control/controller/servo_stage.h"
+
+#include <algorithm>
+
+namespace strider::controller {
+
+ServoStage::ServoStage(const robot::RobotConfig& robot, const ControllerSettings& settings) : settings_(settings) {
+  servo_.reserve(kNumJoints);
+  for (int j = 0; j < kNumJoints; ++j) servo_.emplace_back(robot.actuators[j], robot.servo_law);
+}
+
+void ServoStage::reset() {
+  for (auto& s : servo_) s.reset();
+  out_ = ActuatorCommand{};
+}
+
+const ActuatorCommand& ServoStage::update(const TorqueCommand& torque, const SensorFrame& s,
+                                          const EstimatedState& est, double dt_s) {
+  out_.t_s = s.t_s;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double tau = torque.valid ? torque.tau_Nm[j] : 0.0;
+    const hydraulics::ServoOutput o =
+        servo_[j].update({tau, s.q_rad[j], s.qd_rad_s[j], s.p_A_Pa[j], s.p_B_Pa[j]}, dt_s);
+    out_.spool[j] = o.spool;
+    out_.tau_des_Nm[j] = tau;
+    if (o.status == hydraulics::ServoStatus::kSaturated) ++saturated_;
+  }
+  // Foot level in swing: foot pitch in W ~ base pitch + hip pitch + knee + ankle (sagittal chain).
+  const AnkleMotorSettings& a = settings_.ankle;
+  for (int f = 0; f < kNumFeet; ++f) {
+    if (torque.stance[f]) {
+      out_.ankle_tau_Nm[f] = 0.0;  // limp in stance
+      continue;
+    }
+    const double pitch_W = est.base.rpy_rad.y() + s.q_rad[4 * f + 2] + s.q_rad[4 * f + 3] + s.ankle_q_rad[f];
+    const double tau = -a.kp_Nm_per_rad * pitch_W - a.kd_Nm_s_per_rad * s.ankle_qd_rad_s[f];
+    out_.ankle_tau_Nm[f] = std::clamp(tau, -a.max_torque_Nm, a.max_torque_Nm);
+  }
+  return out_;
+}
+
+}  // namespace strider::controller

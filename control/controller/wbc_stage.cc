@@ -1,0 +1,121 @@
+#include "control/controller/wbc_stage.h"
+
+#include <cmath>
+
+#include "control/controller/estimation_stage.h"
+#include "control/model/algorithms.h"
+
+namespace strider::controller {
+
+WbcStage::WbcStage(const model::Model& model, const ControllerSettings& settings)
+    : model_(model),
+      settings_(settings),
+      data_(model),
+      gait_(settings.gait),
+      swing_{gait::SwingTrajectory(settings.swing), gait::SwingTrajectory(settings.swing)},
+      thoc_(model, settings.thoc) {
+  for (int f = 0; f < kNumFeet; ++f) frame_[f] = model.frame_id(kContactFrames[f]);
+  q_.setZero(model.nq);
+  u_.setZero(model.nv);
+  Jc_.setZero(4, model.nv);
+}
+
+void WbcStage::reset() {
+  gait_.reset();
+  out_ = TorqueCommand{};
+}
+
+void WbcStage::jacobian_transpose(const thoc::ThocInput& in) {
+  // LMPC baseline: stance legs tau = -J_ca' f_mpc + h_a (eq. 10 with udot = 0);
+  // swing leg tau = J' (m_eff (a_des + Kp e + Kd e_dot)) + h_a (task-space PD).
+  const LmpcSettings& l = settings_.lmpc;
+  for (int f = 0; f < kNumFeet; ++f) {
+    model::contact_jacobian(model_, data_, frame_[f], Jc_);
+    const auto J_leg = Jc_.block<4, 4>(0, 6 + 4 * f);
+    Eigen::Vector4d tau_leg = data_.h.segment<4>(6 + 4 * f);
+    if (in.stance[f]) {
+      tau_leg.noalias() -= J_leg.transpose() * in.f_mpc.segment<4>(4 * f);
+    } else {
+      const Eigen::Vector3d p = model::frame_pose(model_, data_, frame_[f]).translation();
+      Eigen::Vector3d v;
+      v.noalias() = Jc_.bottomRows<3>() * u_;
+      const thoc::SwingReference& r = in.swing[f];
+      const Eigen::Vector3d a = r.a_W_des + l.kp_swing.cwiseProduct(r.p_W_des - p) + l.kd_swing.cwiseProduct(r.v_W_des - v);
+      Eigen::Vector4d wrench;
+      wrench << 0.0, l.swing_effective_mass_kg * a;
+      tau_leg.noalias() += J_leg.transpose() * wrench;
+    }
+    out_.tau_Nm.segment<4>(4 * f) = tau_leg;
+  }
+  out_.f_total = in.f_mpc;
+  out_.thoc_status = 0;
+}
+
+const TorqueCommand& WbcStage::update(const EstimatedState& est, const MpcPlan& plan, const MotionCommand& cmd,
+                                      double dt_s) {
+  // Gait on the estimated normal forces.
+  gait_.set_mode(cmd.mode == Mode::kWalk ? gait::GaitMode::kWalk : gait::GaitMode::kStand);
+  // A swing foot's force estimate (quasi-static, eq. 10) also sees the leg's own
+  // inertia; it only counts as contact once the foot is near the stance plane.
+  std::array<double, kNumFeet> fz = {est.f_c_est[0][3], est.f_c_est[1][3]};
+  for (int f = 0; f < kNumFeet; ++f) {
+    const bool swinging = gait_.state().legs[f].phase == gait::LegPhase::kSwing;
+    const double clearance = est.p_WA[f].z() - est.p_WA[1 - f].z();
+    if (swinging && clearance > settings_.touchdown_clearance_m) fz[f] = 0.0;
+  }
+  const gait::GaitState& g = gait_.update(dt_s, fz);
+
+  // Swing trajectories: start at lift-off, follow the planner's foothold.
+  for (int f = 0; f < kNumFeet; ++f) {
+    const gait::LegState& leg = g.legs[f];
+    in_.stance[f] = leg.phase == gait::LegPhase::kStance;
+    if (g.events[f] & gait::kEventLiftoff) {
+      swing_[f].start(est.p_WA[f], plan.foothold_W[f], settings_.gait.swing_duration_s);
+    } else if (leg.phase == gait::LegPhase::kSwing) {
+      swing_[f].replan(plan.foothold_W[f], leg.swing_phase);
+    }
+    if (leg.phase == gait::LegPhase::kSwing) {
+      const gait::SwingPoint sp = leg.late_s > 0.0 ? swing_[f].evaluate_late(leg.late_s) : swing_[f].evaluate(leg.swing_phase);
+      in_.swing[f].p_W_des = sp.p_W;
+      in_.swing[f].v_W_des = sp.v_W;
+      in_.swing[f].a_W_des = sp.a_W;
+      in_.swing[f].yaw_des_rad = plan.yaw_des_rad;
+      in_.swing[f].yaw_rate_des_radps = plan.base.w_WB_W_des.z();
+    }
+  }
+  in_.f_mpc = plan.f_mpc;
+  in_.base = plan.base;
+
+  // Whole-body model at the estimate.
+  const estimation::BaseState& b = est.base;
+  q_.head<3>() = b.p_WB;
+  q_[3] = b.quat_WB.w();
+  q_[4] = b.quat_WB.x();
+  q_[5] = b.quat_WB.y();
+  q_[6] = b.quat_WB.z();
+  q_.tail(kNumJoints) = est.q_rad;
+  u_.head<3>() = b.w_WB_W;
+  u_.segment<3>(3) = b.v_WB_W;
+  u_.tail(kNumJoints) = est.qd_rad_s;
+  model::compute_all(model_, data_, q_, u_);
+
+  out_.t_s = est.t_s;
+  out_.stance = in_.stance;
+  if (settings_.lower_layer == LowerLayer::kThoc) {
+    const thoc::ThocOutput& t = thoc_.update(data_, in_);
+    out_.thoc_status = static_cast<std::uint8_t>(t.status);
+    out_.solve_time_us = t.solve_time_us;
+    out_.level_residual = t.level_residual;
+    if (t.status == thoc::ThocStatus::kOk) {
+      out_.tau_Nm = t.tau_Nm;
+      out_.f_total = t.f_total;
+      out_.valid = true;
+    }
+  } else {
+    jacobian_transpose(in_);
+    out_.valid = true;
+  }
+  return out_;
+}
+
+}  // namespace strider::controller

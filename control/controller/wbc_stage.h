@@ -1,0 +1,49 @@
+#pragma once
+// The 500 Hz layer: gait state machine on the estimated contact forces, swing
+// trajectory (eq. 18) towards the planner's foothold, then the lower layer:
+// THOC (eq. 19-32) or the LMPC baseline (J' mapping + swing PD).
+// Construct once; update() is real-time safe.
+#include <array>
+
+#include "control/controller/controller_settings.h"
+#include "control/controller/stage_types.h"
+#include "control/gait/gait_scheduler.h"
+#include "control/gait/swing_trajectory.h"
+#include "control/model/data.h"
+#include "control/model/model.h"
+#include "control/thoc/thoc.h"
+
+namespace strider::controller {
+
+class WbcStage {
+ public:
+  WbcStage(const model::Model& model, const ControllerSettings& settings);
+
+  /// Standing, both feet in stance. Real-time safe.
+  void reset();
+
+  /// One THOC period of dt_s. Real-time safe.
+  const TorqueCommand& update(const EstimatedState& est, const MpcPlan& plan, const MotionCommand& cmd, double dt_s);
+
+  const gait::GaitScheduler& gait() const { return gait_; }
+  const TorqueCommand& command() const { return out_; }
+  const thoc::ThocOutput& thoc_output() const { return thoc_.output(); }
+  const std::array<gait::SwingTrajectory, kNumFeet>& swing() const { return swing_; }
+
+ private:
+  void jacobian_transpose(const thoc::ThocInput& in);
+
+  const model::Model& model_;
+  ControllerSettings settings_;
+  model::Data data_;
+  gait::GaitScheduler gait_;
+  std::array<gait::SwingTrajectory, kNumFeet> swing_;
+  thoc::Thoc thoc_;
+  thoc::ThocInput in_;
+  std::array<int, kNumFeet> frame_{};
+  Eigen::VectorXd q_, u_;
+  Eigen::MatrixXd Jc_;
+  TorqueCommand out_;
+};
+
+}  // namespace strider::controller

@@ -1,0 +1,125 @@
+// strider-scenario: run a closed-loop scenario and write its report.
+//   strider-scenario run SCENARIO.yaml --out DIR [--mode sil] [--clock lockstep|realtime]
+//                    [--robot config/robot/strider.yaml] [--no-plots]
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "tools/scenario/scenario.h"
+#include "tools/scenario/sil_run.h"
+
+namespace {
+
+void usage(std::FILE* f) {
+  std::fprintf(f,
+               "usage: strider-scenario run SCENARIO.yaml --out DIR [options]\n"
+               "  --mode sil|hil        sil: plant and controller in one process (default);\n"
+               "                        hil: plant and striderd on a CAN bus (needs striderd)\n"
+               "  --clock lockstep|realtime  lockstep: as fast as possible, deterministic (default)\n"
+               "  --robot FILE          robot YAML (default: config/robot/strider.yaml under the source tree)\n"
+               "  --no-plots            skip the PNG plots\n"
+               "Writes DIR/report.json (metrics from the plant's ground truth), DIR/log.csv and plots.\n"
+               "Exit status: 0 when the run completed and the report was written, whatever the robot did;\n"
+               "2 on bad input.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace strider::scenario;
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  if (std::string(argv[1]) != "run") {
+    std::fprintf(stderr, "strider-scenario: unknown command '%s' (expected 'run')\n", argv[1]);
+    usage(stderr);
+    return 2;
+  }
+  std::string scenario_path, out_dir, mode = "sil", clock = "lockstep";
+  std::string robot = std::string(STRIDER_SOURCE_DIR) + "/config/robot/strider.yaml";
+  bool plots = true;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const char* name) -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "strider-scenario: %s needs a value\n", name);
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--out") out_dir = value("--out");
+    else if (a == "--mode") mode = value("--mode");
+    else if (a == "--clock") clock = value("--clock");
+    else if (a == "--robot") robot = value("--robot");
+    else if (a == "--no-plots") plots = false;
+    else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "strider-scenario: unknown option '%s'\n", a.c_str());
+      return 2;
+    } else if (scenario_path.empty()) scenario_path = a;
+    else {
+      std::fprintf(stderr, "strider-scenario: unexpected argument '%s'\n", a.c_str());
+      return 2;
+    }
+  }
+  if (scenario_path.empty() || out_dir.empty()) {
+    usage(stderr);
+    return 2;
+  }
+  if (mode != "sil") {
+    std::fprintf(stderr, "strider-scenario: --mode %s: only 'sil' is available in this build (hil needs striderd)\n",
+                 mode.c_str());
+    return 2;
+  }
+  if (clock != "lockstep" && clock != "realtime") {
+    std::fprintf(stderr, "strider-scenario: --clock must be lockstep or realtime, got '%s'\n", clock.c_str());
+    return 2;
+  }
+  Scenario sc;
+  try {
+    sc = load_scenario(scenario_path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "strider-scenario: %s\n", e.what());
+    return 2;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "strider-scenario: %s: cannot create output directory: %s\n", out_dir.c_str(),
+                 ec.message().c_str());
+    return 2;
+  }
+  SilOptions opt;
+  opt.robot_yaml = robot;
+  opt.realtime = clock == "realtime";
+  opt.progress = [&](double t, double d) {
+    std::fprintf(stderr, "\r%s: t = %5.1f / %.1f s", sc.name.c_str(), t, d);
+    std::fflush(stderr);
+  };
+  SilResult res;
+  try {
+    res = run_sil(sc, opt);
+    write_report(out_dir, sc, res, mode, clock);
+    write_log_csv(out_dir + "/log.csv", res.log);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nstrider-scenario: %s\n", e.what());
+    return 2;
+  }
+  const Metrics& m = res.metrics;
+  std::fprintf(stderr, "\n%s: %s after %.2f s (wall %.1f s), max tracked %.2f m/s, vx last 2 s %.2f m/s, "
+               "height %.3f m [%.3f, %.3f]\n",
+               sc.name.c_str(), m.fell ? "FELL" : "ok", m.duration_s, res.wall_s, m.max_tracked_speed_mps,
+               m.vx_mean_last2s_mps, m.height_mean_m, m.height_min_m, m.height_max_m);
+  if (plots) {
+    const char* script_env = std::getenv("STRIDER_PLOT_SCRIPT");
+    const std::string script = script_env ? script_env : std::string(STRIDER_SOURCE_DIR) + "/tools/plot/plot_run.py";
+    const std::string cmd = "python3 '" + script + "' '" + out_dir + "'";
+    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "strider-scenario: warning: plotting failed (%s)\n", cmd.c_str());
+  }
+  std::printf("%s/report.json\n", out_dir.c_str());
+  return 0;
+}

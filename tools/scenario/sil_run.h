@@ -1,0 +1,60 @@
+#pragma once
+// Simulation-in-the-loop run of a scenario: the plant (MuJoCo + actuator and
+// sensor models) and the cascade controller in one process, lockstep at the
+// servo period. The controller sees only the plant's sensor models; metrics are
+// computed from the plant's ground truth.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "control/controller/controller_settings.h"
+#include "tools/scenario/metrics.h"
+#include "tools/scenario/scenario.h"
+
+namespace strider::scenario {
+
+/// One logged row (100 Hz) of log.csv.
+struct LogRow {
+  TruthSample truth;
+  VelocityCommand cmd;
+  Eigen::Vector3d v_est_W = Eigen::Vector3d::Zero();   ///< estimator's base velocity
+  double z_est_m = 0.0;
+  Eigen::Vector3d rpy_est_rad = Eigen::Vector3d::Zero();
+  std::array<Eigen::Vector3d, 2> f_foot_true_W_N{};    ///< ground truth contact force per foot
+  std::array<double, 8> f_mpc{};                       ///< [tau_yaw, fx, fy, fz] left, right
+  std::array<double, 8> f_total{};                     ///< MPC + THOC relaxation
+  std::array<double, 8> tau_Nm{};                      ///< commanded joint torques
+  std::array<bool, 2> stance{};
+  std::array<double, 2> fz_est_N{};                    ///< estimator's normal force per foot
+  std::array<Eigen::Vector3d, 2> p_WA{};               ///< contact (ankle) points from kinematics, W
+  std::array<Eigen::Vector3d, 2> foothold_W{};         ///< planner's foothold targets, W
+};
+
+struct TimingStats {
+  std::vector<double> mpc_solve_us, thoc_solve_us;
+};
+
+struct SilResult {
+  Metrics metrics;
+  std::vector<LogRow> log;
+  TimingStats timing;
+  double wall_s = 0.0;
+  bool completed = false;       ///< ran to duration_s (or stopped 0.5 s after a fall)
+};
+
+struct SilOptions {
+  std::string robot_yaml;                      ///< config/robot/strider.yaml
+  controller::ControllerSettings controller;   ///< lower_layer set from the scenario
+  bool realtime = false;                       ///< pace the loop to the wall clock (else lockstep, as fast as possible)
+  std::function<void(double t_s, double duration_s)> progress;  ///< called about once per simulated second
+};
+
+/// Run the scenario. Throws std::runtime_error on configuration errors.
+SilResult run_sil(const Scenario& scenario, const SilOptions& options);
+
+/// Write DIR/report.json, DIR/log.csv. Throws on IO errors naming the file.
+void write_report(const std::string& dir, const Scenario& scenario, const SilResult& result,
+                  const std::string& mode, const std::string& clock);
+void write_log_csv(const std::string& path, const std::vector<LogRow>& log);
+
+}  // namespace strider::scenario
