@@ -16,8 +16,12 @@ namespace strider::qp {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Proximal refinement stops once the stationarity error the Tikhonov term leaves,
-// rho * |w_k - w_{k-1}|_inf, is below this fraction of max(1, |g_r|_inf, max|H_ii| |w|_inf).
-constexpr double kRefinementTol = 1e-12;
+// rho * |w_k - w_{k-1}|_inf, is below this fraction of max(1, |g_r|_inf, max|H_ii| |w|_inf)
+// (about 50 x machine epsilon: tight enough for least-squares levels H = A'A, where the
+// task residual error is the gradient error divided by sigma_min(A)).
+constexpr double kRefinementTol = 1e-14;
+// If the passes run out, a stationarity error below this fraction still counts as solved.
+constexpr double kRefinementAccept = 1e-9;
 
 bool no_nan(const Eigen::Ref<const Eigen::VectorXd>& v) { return !v.hasNaN(); }
 }  // namespace
@@ -234,7 +238,8 @@ void DenseQp::Workspace::solve() {
     const double step = (das.w() - w_c).cwiseAbs().maxCoeff();
     w_c = das.w();
     const double scale = std::max({1.0, g_red.cwiseAbs().maxCoeff(), hmax * w_c.cwiseAbs().maxCoeff()});
-    if (rho * step <= kRefinementTol * scale) {
+    const bool last = pass == settings.max_refinements;
+    if (rho * step <= kRefinementTol * scale || (last && rho * step <= kRefinementAccept * scale)) {
       result.status = QpStatus::kSolved;
       break;
     }
