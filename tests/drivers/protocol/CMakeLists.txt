@@ -8,3 +8,5 @@ strider_add_test(NAME test_bus_load SOURCES bus_load_test.cc
   LIBS strider_can_protocol LABELS unit can)
 strider_add_test(NAME test_can_dbc SOURCES dbc_test.cc
   LIBS strider_can_protocol LABELS unit can)
+strider_add_test(NAME test_can_map SOURCES can_map_test.cc
+  LIBS strider_can_protocol LABELS unit can)
