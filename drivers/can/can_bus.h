@@ -83,6 +83,8 @@ class CanBus {
   /// True if CAN FD frames may be sent.
   virtual bool fd_enabled() const = 0;
   /// File descriptor that becomes readable when receive() may return a frame (for poll loops).
+  /// Virtual bus: frames that arrived during a set-up call are held back; poll() once after
+  /// set-up before relying on this descriptor's readiness.
   virtual int native_handle() const = 0;
 };
 
