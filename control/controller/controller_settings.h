@@ -42,9 +42,10 @@ struct ControllerSettings {
   int mpc_divider = 10;            ///< MPC every 10 servo ticks: 100 Hz
   double height_m = 0.75;          ///< default desired base height
   double sole_height_m = 0.06;     ///< ankle axis above the sole (contact point above the ground)
-  double max_yaw_lead_rad = 0.3;   ///< desired yaw kept within this of the estimate
+  double max_yaw_lead_rad = 1.0;   ///< desired yaw kept within this of the estimate (anti wind-up)
+  double min_step_width_m = 0.12;   ///< lateral distance kept between the feet (heading frame)
   double touchdown_clearance_m = 0.03;  ///< swing contact accepted only this close to the stance foot's height
-  double walk_start_s = 0.5;       ///< stand (double support) this long after reset before stepping
+  double walk_start_s = 0.05;      ///< stand (double support) this long after reset before stepping
   mpc::MpcSettings mpc;
   gait::GaitSettings gait;
   gait::FootPlacementSettings foot_placement;

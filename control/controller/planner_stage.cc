@@ -73,18 +73,29 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
     const bool swinging = g.legs[f].phase == gait::LegPhase::kSwing;
     const bool next = g.swing_leg < 0 && g.next_swing_leg == f && gait.state().mode == gait::GaitMode::kWalk;
     if (swinging || next) {
+      // Eq. 17 on the floating base, as the paper states: the whole-robot CoM
+      // would include the swing leg itself and feed its motion back into its target.
       gait::FootPlacementInput fp;
-      fp.p_WB_W = p_com;
+      fp.p_WB_W = b.p_WB;
       fp.R_WB = b.R_WB;
       fp.p_BH_B = p_BH_B_[f];
-      fp.v_WB_W = v_com;
+      fp.v_WB_W = b.v_WB_W;
       fp.v_des_W = v_des;
       fp.w_z_des_radps = wz;
-      fp.height_m = p_com.z();
+      fp.height_m = b.p_WB.z() - (est.p_WA[1 - f].z() - s.sole_height_m);
       fp.t_stance_s = t_stance;
       fp.stance_plane_z_m = est.p_WA[1 - f].z() - s.sole_height_m;
       const gait::FootPlacement hold = gait::plan_foothold(s.foot_placement, fp);
       plan_.foothold_W[f] = hold.p_WF_des + Eigen::Vector3d(0.0, 0.0, s.sole_height_m);
+      // Keep the feet from crossing: in the heading frame the swing foot stays at
+      // least min_step_width_m to its own side of the stance foot.
+      const Eigen::Vector3d d = plan_.foothold_W[f] - est.p_WA[1 - f];
+      const double lateral = -sn * d.x() + c * d.y();      // heading-frame y of the step
+      const double side = f == 0 ? 1.0 : -1.0;             // left foot steps to +y
+      if (side * lateral < s.min_step_width_m) {
+        const double shift = side * s.min_step_width_m - lateral;
+        plan_.foothold_W[f] += shift * Eigen::Vector3d(-sn, c, 0.0);
+      }
     } else {
       plan_.foothold_W[f] = est.p_WA[f];
     }

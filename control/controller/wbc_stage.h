@@ -29,6 +29,8 @@ class WbcStage {
   const TorqueCommand& command() const { return out_; }
   const thoc::ThocOutput& thoc_output() const { return thoc_.output(); }
   const std::array<gait::SwingTrajectory, kNumFeet>& swing() const { return swing_; }
+  /// Latest swing reference of foot f (eq. 18 point), W; stale while the foot is in stance.
+  const Eigen::Vector3d& swing_target(int f) const { return in_.swing[f].p_W_des; }
 
  private:
   void jacobian_transpose(const thoc::ThocInput& in);

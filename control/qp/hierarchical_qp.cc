@@ -138,6 +138,13 @@ const HqpResult& HierarchicalQp::solve() {
       for (int j = 0; j < nz; ++j) p.C.col(j).head(n_in_).noalias() = c.C * Z.col(j);
       p.l_in.head(n_in_) = c.l_in - cx;
       p.u_in.head(n_in_) = c.u_in - cx;
+      if (i > 0) {
+        // x_{i-1}* satisfies the shared limits (it solved the level above), so
+        // w = 0 must stay feasible; round-off in C x can put it a hair outside
+        // an active limit, which the level QP would call infeasible.
+        p.l_in.head(n_in_) = p.l_in.head(n_in_).cwiseMin(0.0);
+        p.u_in.head(n_in_) = p.u_in.head(n_in_).cwiseMax(0.0);
+      }
       if (first) {
         p.lb = c.lb;
         p.ub = c.ub;
@@ -145,8 +152,8 @@ const HqpResult& HierarchicalQp::solve() {
         for (int k = 0; k < nb; ++k) {
           const int j = bound_var_(k);
           p.C.row(n_in_ + k) = Z.row(j);
-          p.l_in(n_in_ + k) = c.lb(j) - x_(j);
-          p.u_in(n_in_ + k) = c.ub(j) - x_(j);
+          p.l_in(n_in_ + k) = std::min(c.lb(j) - x_(j), 0.0);  // w = 0 feasible, as above
+          p.u_in(n_in_ + k) = std::max(c.ub(j) - x_(j), 0.0);
         }
       }
       const QpResult& qr = qp.solve();

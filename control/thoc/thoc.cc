@@ -26,6 +26,7 @@ Eigen::Vector3d rotation_error_W(const Eigen::Matrix3d& R_des, const Eigen::Matr
 
 namespace {
 constexpr int kMaxRowsPerLevel = 6 + kNumFeet * kWrenchDim;       // level 1 with both feet in swing
+constexpr int kSolverLevels = kNumLevels + 1;                     // paper levels + the base yaw level
 constexpr int kConeRows = mpc::kConeRowsPerFoot + 1;              // eq. 14b-c rows + the f_z row of 14a
 }  // namespace
 
@@ -47,7 +48,7 @@ struct Thoc::Impl {
 
   Impl(const model::Model& m, const ThocSettings& s)
       : model(m), settings(s), nv(m.nv), na(m.n_a), n(m.nv + kNumFeet * kWrenchDim),
-        hqp(m.nv + kNumFeet * kWrenchDim, kNumLevels, kMaxRowsPerLevel,
+        hqp(m.nv + kNumFeet * kWrenchDim, kSolverLevels, kMaxRowsPerLevel,
             m.n_a + kNumFeet * kConeRows, qp::HqpSettings{}) {
     validate(s);
     cone.mu = s.mu;
@@ -110,12 +111,15 @@ const ThocOutput& Thoc::update(const model::Data& data, const ThocInput& in) {
   int n_stance = 0;
   for (int f = 0; f < kNumFeet; ++f) n_stance += in.stance[f] ? 1 : 0;
   const int n_swing = kNumFeet - n_stance;
-  std::array<int, kNumLevels> rows_full = {6 + kWrenchDim * n_swing, kWrenchDim * n_stance, 4,
-                                           kWrenchDim * n_swing, na, nf};
-  std::array<int, kNumLevels> rows{};
-  std::array<int, kNumLevels> paper_level{};  // solver level -> paper level index
+  // Level 3 holds roll, pitch and height; the base yaw row gets its own level
+  // below the swing foot (docs/thoc.md: the strip foot's yaw-moment cone, eq.
+  // 14c, is small, and a yaw task above the swing foot freezes the swing leg).
+  std::array<int, kSolverLevels> rows_full = {6 + kWrenchDim * n_swing, kWrenchDim * n_stance, 3,
+                                              kWrenchDim * n_swing, 1, na, nf};
+  std::array<int, kSolverLevels> rows{};
+  std::array<int, kSolverLevels> paper_level{};  // solver level -> index into rows_full
   int L = 0;
-  for (int i = 0; i < kNumLevels; ++i)
+  for (int i = 0; i < kSolverLevels; ++i)
     if (rows_full[i] > 0) { rows[L] = rows_full[i]; paper_level[L] = i; ++L; }
   const int n_in = na + kConeRows * n_stance;
   if (!I.hqp.resize(I.n, n_in, std::span<const int>(rows.data(), L))) {
@@ -124,6 +128,7 @@ const ThocOutput& Thoc::update(const model::Data& data, const ThocInput& in) {
   }
 
   int lv = 0;
+  double yaw_row_target = 0.0;
   // Level 1 (eq. 21): [M_b, -J_cb'] X = J_cb' f_mpc - h_b; swing feet carry no wrench
   // (gait, eq. 15): delta_f = -f_mpc, which also covers an MPC plan that is a few
   // milliseconds older than the latest lift-off.
@@ -172,10 +177,13 @@ const ThocOutput& Thoc::update(const model::Data& data, const ThocInput& in) {
     const double az_cmd = in.base.az_des_mps2 + s.kp_height * ez + s.kd_height * (in.base.vz_des_mps - data.u[5]);
     qp::HqpLevel& l = I.hqp.level(lv++);
     l.A.setZero();
-    l.A.block(0, 0, 3, 3).setIdentity();
-    l.A(3, 5) = 1.0;
-    l.b.head<3>() = wdot_cmd;
-    l.b[3] = az_cmd;
+    l.A(0, 0) = 1.0;  // roll and pitch rows: x and y components of the world angular acceleration
+    l.A(1, 1) = 1.0;
+    l.A(2, 5) = 1.0;  // height
+    l.b[0] = wdot_cmd.x();
+    l.b[1] = wdot_cmd.y();
+    l.b[2] = az_cmd;
+    yaw_row_target = wdot_cmd.z();
     out.task_error_base << e_H, ez;
   }
   // Level 4 (eq. 26-27): swing foot [x, y, z, yaw] of the contact point.
@@ -205,6 +213,13 @@ const ThocOutput& Thoc::update(const model::Data& data, const ThocInput& in) {
       out.task_error_swing[f] << e[1], e[2], e[3], e[0];
       r += kWrenchDim;
     }
+  }
+  // Base yaw (the third row of eq. 24-25), below the swing foot.
+  {
+    qp::HqpLevel& l = I.hqp.level(lv++);
+    l.A.setZero();
+    l.A(0, 2) = 1.0;  // world z angular acceleration of the base
+    l.b[0] = yaw_row_target;
   }
   // Level 5 (eq. 29): minimum joint torque, tau(X) = 0.
   {
@@ -250,8 +265,15 @@ const ThocOutput& Thoc::update(const model::Data& data, const ThocInput& in) {
   const qp::HqpResult& res = I.hqp.solve();
   out.iterations = res.iterations;
   out.level_residual.fill(0.0);
-  for (int i = 0; i < L; ++i) out.level_residual[paper_level[i]] = res.residual_norm[i];
-  out.failed_level = res.failed_level >= 0 ? paper_level[res.failed_level] + 1 : -1;
+  // Solver levels [0..6] = paper levels 1-4, base yaw, paper levels 5-6.
+  static constexpr std::array<int, kSolverLevels> kPaperIndex = {0, 1, 2, 3, -1, 4, 5};
+  out.yaw_residual = 0.0;
+  for (int i = 0; i < L; ++i) {
+    const int p = kPaperIndex[paper_level[i]];
+    if (p >= 0) out.level_residual[p] = res.residual_norm[i];
+    else out.yaw_residual = res.residual_norm[i];
+  }
+  out.failed_level = res.failed_level >= 0 ? paper_level[res.failed_level] + 1 : -1;  // 5 = base yaw
   // Paper levels 5-6 only choose among solutions the tasks above allow; when
   // one of them fails (e.g. an empty null space judged infeasible by round-off)
   // the solution of levels 1-4 is still dynamically consistent and feasible.

@@ -4,7 +4,10 @@
 // delta_f the relaxation of the MPC contact wrenches f_mpc (eq. 19). Six levels in
 // the paper's order: floating-base dynamics (eq. 21), no-slip contact (eq. 23),
 // base posture and height (eq. 24-25), swing foot (eq. 26-27), minimum joint
-// torque (eq. 29), minimum relaxation (eq. 30); torque limits (eq. 31c) and the
+// torque (eq. 29), minimum relaxation (eq. 30) - with one change: the base yaw
+// row of eq. 24 sits between the swing foot and the torque level, because the
+// strip foot's small yaw-moment cone (eq. 14c) would otherwise freeze the swing
+// leg (docs/thoc.md). Torque limits (eq. 31c) and the
 // strip-foot friction cone on f_mpc + delta_f (eq. 31d) as shared inequalities.
 // Joint torques by eq. 32. Construct once (allocates); update() is real-time safe.
 #include <Eigen/Core>
@@ -60,10 +63,11 @@ struct ThocOutput {
   Eigen::VectorXd udot;                   ///< nv generalised accelerations
   FootWrenches delta_f = FootWrenches::Zero();   ///< relaxation (eq. 19)
   FootWrenches f_total = FootWrenches::Zero();   ///< f_mpc + delta_f
-  std::array<double, kNumLevels> level_residual{};  ///< ||A_i X - b_i|| per level
+  std::array<double, kNumLevels> level_residual{};  ///< ||A_i X - b_i|| per paper level (3: roll, pitch, height)
+  double yaw_residual = 0.0;              ///< base yaw row, solved between levels 4 and 5 (docs/thoc.md)
   std::array<Eigen::Vector4d, kNumFeet> task_error_swing{};  ///< swing [x, y, z, yaw] error
   Eigen::Vector4d task_error_base = Eigen::Vector4d::Zero(); ///< [roll, pitch, yaw, height] error
-  int failed_level = -1;                  ///< paper level (1..6) whose QP failed, -1 if none
+  int failed_level = -1;                  ///< solver level (1-4 paper, 5 yaw, 6-7 paper 5-6) that failed, -1 if none
   bool degraded = false;                  ///< level 5 or 6 failed; torques from levels 1-4 (status still kOk)
   int iterations = 0;
   double solve_time_us = 0.0;

@@ -155,6 +155,8 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
       row.fz_est_N = {est.f_c_est[0][3], est.f_c_est[1][3]};
       row.p_WA = est.p_WA;
       row.foothold_W = ctrl.plan().foothold_W;
+      row.thoc_level_residual = ctrl.torque().level_residual;
+      for (int f = 0; f < 2; ++f) row.swing_des_W[f] = ctrl.wbc().swing_target(f);
       samples.push_back(row.truth);
       res.log.push_back(row);
       if (fall_t < 0.0 && is_fallen(row.truth)) fall_t = row.truth.t_s;
@@ -237,7 +239,8 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
          "tot_tz_l,tot_fx_l,tot_fy_l,tot_fz_l,tot_tz_r,tot_fx_r,tot_fy_r,tot_fz_r,"
          "tau_l_hip_yaw,tau_l_hip_roll,tau_l_hip_pitch,tau_l_knee,tau_r_hip_yaw,tau_r_hip_roll,tau_r_hip_pitch,"
          "tau_r_knee,stance_l,stance_r,fz_est_l_N,fz_est_r_N,"
-         "ankle_x_l,ankle_y_l,ankle_z_l,ankle_x_r,ankle_y_r,ankle_z_r,hold_x_l,hold_y_l,hold_z_l,hold_x_r,hold_y_r,hold_z_r\n";
+         "ankle_x_l,ankle_y_l,ankle_z_l,ankle_x_r,ankle_y_r,ankle_z_r,hold_x_l,hold_y_l,hold_z_l,hold_x_r,hold_y_r,hold_z_r,"
+         "res_l1,res_l2,res_l3,res_l4,res_l5,res_l6,sw_x_l,sw_y_l,sw_z_l,sw_x_r,sw_y_r,sw_z_r\n";
   char buf[64];
   auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, "%.6g,", v);
@@ -259,12 +262,20 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
     out << (r.stance[0] ? 1 : 0) << ',' << (r.stance[1] ? 1 : 0) << ',';
     std::snprintf(buf, sizeof buf, "%.6g,%.6g", r.fz_est_N[0], r.fz_est_N[1]);
     out << buf;
-    for (const auto* v : {&r.p_WA, &r.foothold_W})
+    auto put_feet = [&](const std::array<Eigen::Vector3d, 2>& v) {
       for (int f = 0; f < 2; ++f)
         for (int i = 0; i < 3; ++i) {
-          std::snprintf(buf, sizeof buf, ",%.6g", (*v)[f][i]);
+          std::snprintf(buf, sizeof buf, ",%.6g", v[f][i]);
           out << buf;
         }
+    };
+    put_feet(r.p_WA);
+    put_feet(r.foothold_W);
+    for (double v : r.thoc_level_residual) {
+      std::snprintf(buf, sizeof buf, ",%.6g", v);
+      out << buf;
+    }
+    put_feet(r.swing_des_W);
     out << '\n';
   }
   if (!out) throw std::runtime_error(path + ": write failed");

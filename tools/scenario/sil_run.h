@@ -28,6 +28,8 @@ struct LogRow {
   std::array<double, 2> fz_est_N{};                    ///< estimator's normal force per foot
   std::array<Eigen::Vector3d, 2> p_WA{};               ///< contact (ankle) points from kinematics, W
   std::array<Eigen::Vector3d, 2> foothold_W{};         ///< planner's foothold targets, W
+  std::array<double, 6> thoc_level_residual{};         ///< ||A_i X - b_i|| per THOC level (eq. 31a)
+  std::array<Eigen::Vector3d, 2> swing_des_W{};        ///< swing trajectory point (eq. 18), W
 };
 
 struct TimingStats {

@@ -137,6 +137,7 @@ TEST_F(ThocTest, DoubleStanceTracksBaseTaskExactly) {
   ASSERT_EQ(out.status, ThocStatus::kOk);
   EXPECT_LT(out.level_residual[1], 1e-7);
   EXPECT_LT(out.level_residual[2], 1e-7);
+  EXPECT_LT(out.yaw_residual, 1e-7);  // base yaw row (its own level below the swing foot)
   // Height error 1 cm with Kp = 300: commanded base z acceleration 3 m/s^2.
   EXPECT_NEAR(out.udot[5], 300.0 * 0.01, 1e-6);
 }
@@ -184,5 +185,32 @@ TEST_F(ThocTest, NanInputIsReportedNotPropagated) {
   EXPECT_EQ(thoc.update(data, in).status, ThocStatus::kBadInput);
 }
 
+}  // namespace
+}  // namespace strider::thoc
+
+namespace strider::thoc {
+namespace {
+TEST_F(ThocTest, SingleStanceSwingTaskIsAchievable) {
+  // With one foot pinned, levels 1-3 (roll, pitch, height) leave the swing
+  // leg's four joints free (the stance wrench's horizontal part steers the
+  // base attitude), so the swing task (level 4) is met exactly when no limit
+  // binds: a gentle target keeps the yaw reaction inside the strip-foot cone.
+  Eigen::VectorXd q, u;
+  standing_state(model, rng, q, u, 0.0);
+  model::compute_all(model, data, q, u);
+  ThocInput in = input({false, true});
+  const ThocOutput& out = thoc.update(data, in);
+  ASSERT_EQ(out.status, ThocStatus::kOk);
+  EXPECT_LT(out.level_residual[2], 1e-6);
+  // Level 4 holds the swing foot and the base yaw row; the foot part must be met.
+  // Here the foot error is 5 cm x, 3 cm z from rest with Kp = 900 (45 m/s^2
+  // commanded): check that the foot's task-space acceleration is achieved.
+  Eigen::MatrixXd J(4, model.nv);
+  model::contact_jacobian(model, data, model.frame_id("l_ankle_pitch"), J);
+  const Eigen::Vector3d a_foot = J.bottomRows<3>() * out.udot + model::contact_jdot_u(model, data,
+                                   model.frame_id("l_ankle_pitch")).tail<3>();
+  const Eigen::Vector3d a_cmd = thoc.settings().kp_swing.head<3>().cwiseProduct(Eigen::Vector3d(0.05, 0.0, 0.03));
+  EXPECT_LT((a_foot - a_cmd).norm(), 1e-6 * a_cmd.norm()) << a_foot.transpose() << " vs " << a_cmd.transpose();
+}
 }  // namespace
 }  // namespace strider::thoc

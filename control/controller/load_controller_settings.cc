@@ -1,0 +1,518 @@
+#include "control/controller/load_controller_settings.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include "control/gait/swing_trajectory.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <variant>
+
+namespace strider::controller {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// ---------------------------------------------------------------------------
+// Binding table: key path -> field of one ControllerSettings, with its range and comment.
+
+/// Allowed interval of a number (or of every element of a vector); always finite.
+struct Range {
+  double lo = -kInf, hi = kInf;
+  bool lo_open = false, hi_open = false;
+
+  bool contains(double v) const {
+    return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+};
+
+std::string number_text(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest text that reads back exactly
+  return std::string(buf, r.ptr);
+}
+
+/// "a finite number > 0", "an integer in [1, 20]", ...
+std::string describe(const Range& r, const char* noun) {
+  std::string s = std::string(noun);
+  if (r.lo == -kInf && r.hi == kInf) return s;
+  if (r.hi == kInf) return s + (r.lo_open ? " > " : " >= ") + number_text(r.lo);
+  if (r.lo == -kInf) return s + (r.hi_open ? " < " : " <= ") + number_text(r.hi);
+  return s + " in " + (r.lo_open ? "(" : "[") + number_text(r.lo) + ", " + number_text(r.hi) + (r.hi_open ? ")" : "]");
+}
+
+const Range kAny{};
+const Range kPositive{0.0, kInf, true, false};
+const Range kNonNegative{0.0, kInf, false, false};
+const Range kUnit{0.0, 1.0, false, false};
+constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+constexpr Range open_closed(double lo, double hi) { return {lo, hi, true, false}; }
+constexpr Range closed_open(double lo, double hi) { return {lo, hi, false, true}; }
+
+struct VectorTarget {
+  double* data;
+  int size;
+};
+using Target = std::variant<double*, int*, bool*, VectorTarget, LowerLayer*>;
+
+struct Binding {
+  std::string key;  ///< full key path, groups joined by '.'
+  Target target;
+  Range range;      ///< numbers and vector elements only
+  std::string doc;  ///< one line: units, meaning, paper equation / section 6 source
+};
+
+Binding field(std::string key, double& v, Range r, std::string doc) { return {std::move(key), &v, r, std::move(doc)}; }
+Binding field(std::string key, int& v, Range r, std::string doc) { return {std::move(key), &v, r, std::move(doc)}; }
+Binding field(std::string key, bool& v, std::string doc) { return {std::move(key), &v, kAny, std::move(doc)}; }
+Binding field(std::string key, LowerLayer& v, std::string doc) { return {std::move(key), &v, kAny, std::move(doc)}; }
+template <int N>
+Binding field(std::string key, Eigen::Matrix<double, N, 1>& v, Range r, std::string doc) {
+  return {std::move(key), VectorTarget{v.data(), N}, r, std::move(doc)};
+}
+
+/// YAML names of LowerLayer.
+const std::pair<LowerLayer, const char*> kLowerLayerNames[] = {
+    {LowerLayer::kThoc, "mpc_thoc"}, {LowerLayer::kJacobianTranspose, "lmpc"}};
+
+/// Comments printed above each group by the dump.
+const std::map<std::string, std::string> kGroupDocs = {
+    {"mpc", "Single-rigid-body MPC, paper section 5.1 (eq. 11-16), gains from section 6."},
+    {"gait", "Gait scheduler: alternating single support (time-sharing control), section 6."},
+    {"foot_placement", "Raibert foot placement, eq. 17."},
+    {"swing", "Bezier swing trajectory, eq. 18."},
+    {"thoc", "Task-hierarchical whole-body QP (THOC), section 5.3 (eq. 19-32), gains section 6 / docs/thoc.md."},
+    {"lmpc", "LMPC baseline lower layer (lower_layer: lmpc): stance tau = -J' f_mpc + h, swing task-space PD."},
+    {"ankle", "Passive-ankle foot-pitch motor: keeps the strip foot level in swing, limp in stance."},
+    {"estimator", "State estimator (section 4, docs/estimation.md)."},
+    {"estimator.orientation", "Complementary orientation filter (IMU -> R_WB, gyro bias)."},
+    {"estimator.base", "Linear Kalman filter for base position / velocity, feet and accel bias (section 4, Fig. 3)."},
+    {"contact_force", "Contact wrench from joint torques (eq. 10 actuated rows) and contact flag with hysteresis."},
+};
+
+/// The table for one settings object. Order = YAML order of the dump; each group contiguous.
+std::vector<Binding> bind(ControllerSettings& s) {
+  auto& m = s.mpc;
+  auto& g = s.gait;
+  auto& fp = s.foot_placement;
+  auto& sw = s.swing;
+  auto& t = s.thoc;
+  auto& l = s.lmpc;
+  auto& a = s.ankle;
+  auto& o = s.estimator.orientation;
+  auto& b = s.estimator.base;
+  auto& c = s.contact_force;
+  return {
+      field("lower_layer", s.lower_layer, "lower layer: mpc_thoc (THOC, section 5.3) | lmpc (J' f baseline, section 6)"),
+      field("servo_period_s", s.servo_period_s, kPositive, "s, servo + estimation period (1 kHz)"),
+      field("thoc_divider", s.thoc_divider, closed(1, 1000), "servo ticks per THOC update (2: 500 Hz)"),
+      field("mpc_divider", s.mpc_divider, closed(1, 1000),
+            "servo ticks per MPC update (10: 100 Hz); servo_period_s * mpc_divider must equal mpc.dt_s"),
+      field("height_m", s.height_m, kPositive, "m, default desired base height (0.75 m nominal)"),
+      field("sole_height_m", s.sole_height_m, kNonNegative,
+            "m, ankle axis above the sole (estimator.base.ground_height_m is set separately)"),
+      field("max_yaw_lead_rad", s.max_yaw_lead_rad, kPositive, "rad, desired yaw kept within this of the estimate"),
+      field("touchdown_clearance_m", s.touchdown_clearance_m, kNonNegative,
+            "m, swing contact accepted only this close to the stance foot's height"),
+      field("walk_start_s", s.walk_start_s, kNonNegative, "s, double support after reset before the first step"),
+
+      field("mpc.dt_s", m.dt_s, kPositive, "s, MPC step and period (eq. 12 discretisation), section 6: 0.01"),
+      field("mpc.horizon_prediction", m.horizon_prediction, closed(1, mpc::kMaxHorizon),
+            "steps, prediction horizon N_p (eq. 13), section 6: 3"),
+      field("mpc.horizon_control", m.horizon_control, closed(1, mpc::kMaxHorizon),
+            "moves, control horizon N_c <= N_p (eq. 13), section 6: 1"),
+      field("mpc.mass_kg", m.mass_kg, kPositive, "kg, SRB mass m (eq. 11): the whole robot, the feet carry it"),
+      field("mpc.inertia_diag_B_kgm2", m.inertia_diag_B_kgm2, kPositive,
+            "kg m^2, SRB inertia diagonal about the CoM, yaw-aligned body frame (eq. 11), from the URDF"),
+      field("mpc.gravity_mps2", m.gravity_mps2, kPositive, "m/s^2, gravity magnitude (13th state, eq. 12)"),
+      field("mpc.q_diag", m.q_diag, kNonNegative,
+            "state weights Q diagonal (eq. 13a) [rpy, p_WB, w_WB_W, v_WB_W, g], section 6"),
+      field("mpc.r_diag", m.r_diag, kPositive,
+            "input weights R diagonal (eq. 13a) [tau_yaw, f_x, f_y, f_z] left then right, section 6: 0.1"),
+      field("mpc.r_about_weight_share", m.r_about_weight_share,
+            "true: input cost ||u - u_weight||_R about the stance weight share; false: ||u||_R as in eq. 13a"),
+      field("mpc.mu", m.mu, kPositive, "friction coefficient (eq. 14b-c), section 6: 0.6"),
+      field("mpc.fz_min_N", m.fz_min_N, kNonNegative, "N, normal force lower bound (eq. 14a)"),
+      field("mpc.fz_max_N", m.fz_max_N, kPositive, "N, normal force upper bound (eq. 14a), section 6: 600"),
+      field("mpc.l_toe_m", m.l_toe_m, kPositive, "m, ankle projection to the toe contact (eq. 14c)"),
+      field("mpc.l_heel_m", m.l_heel_m, kPositive, "m, ankle projection to the heel contact (eq. 14c)"),
+
+      field("gait.swing_duration_s", g.swing_duration_s, open_closed(0.0, 0.25),
+            "s, swing duration T_sw (eq. 18 phase m = t / T_sw), section 6: at most 0.25"),
+      field("gait.stance_duration_s", g.stance_duration_s, kPositive,
+            "s, stance duration of one leg, >= swing; double support (stance - swing) / 2 after touchdown"),
+      field("gait.early_touchdown_phase", g.early_touchdown_phase, kUnit,
+            "swing phase from which a contact ends the swing early (before: scuff, ignored)"),
+      field("gait.late_touchdown_max_s", g.late_touchdown_max_s, kNonNegative,
+            "s, longest wait for contact past the nominal swing end before stance is forced"),
+      field("gait.contact_on_N", g.contact_on_N, kNonNegative, "N, estimated f_z above which a swing foot is in contact"),
+      field("gait.contact_off_N", g.contact_off_N, kNonNegative, "N, f_z below which contact is released, < contact_on_N"),
+      field("gait.first_swing_leg", g.first_swing_leg, closed(0, 1), "leg that swings first: 0 left, 1 right"),
+
+      field("foot_placement.k_raibert_s", fp.k_raibert_s, kNonNegative, "s, Raibert velocity-error gain k (eq. 17)"),
+      field("foot_placement.touchdown_depth_m", fp.touchdown_depth_m, kNonNegative,
+            "m, foothold target below the stance plane (eq. 17 z), paper: 10 mm"),
+      field("foot_placement.max_step_m", fp.max_step_m, kPositive,
+            "m, largest horizontal foothold distance from the hip's ground projection"),
+      field("foot_placement.gravity_mps2", fp.gravity_mps2, kPositive, "m/s^2, g in the sqrt(z / g) term of eq. 17"),
+
+      field("swing.step_height_m", sw.step_height_m, kNonNegative,
+            "m, control-point height H (eq. 18; apex 0.75 H), section 6: 0.15"),
+      field("swing.replan_freeze_phase", sw.replan_freeze_phase, closed_open(0.0, 1.0),
+            "swing phase from which foothold replanning is ignored"),
+      field("swing.late_extension_speed_mps", sw.late_extension_speed_mps, kNonNegative,
+            "m/s, downward foot speed past the nominal swing end (late touchdown)"),
+
+      field("thoc.kp_posture", t.kp_posture, kNonNegative,
+            "1/s^2, base roll/pitch/yaw stiffness (eq. 24), section 6: 20 diag(3, 3, 1)"),
+      field("thoc.kd_posture", t.kd_posture, kNonNegative,
+            "1/s, base roll/pitch/yaw damping (eq. 24), section 6: 2 diag(3, 3, 1)"),
+      field("thoc.kp_height", t.kp_height, kNonNegative, "1/s^2, base height stiffness (eq. 24), section 6: 300"),
+      field("thoc.kd_height", t.kd_height, kNonNegative, "1/s, base height damping (eq. 24), section 6: 30"),
+      field("thoc.kp_swing", t.kp_swing, kNonNegative,
+            "1/s^2, swing foot [x, y, z, yaw] stiffness (eq. 26); section 6: 5 diag(1, 1, 1, 7), stiffer here"),
+      field("thoc.kd_swing", t.kd_swing, kNonNegative,
+            "1/s, swing foot [x, y, z, yaw] damping (eq. 26); section 6: 0.5 diag(1, 1, 1, 7), stiffer here"),
+      field("thoc.mu", t.mu, open_closed(0.0, 2.0), "friction coefficient of the contact limits (eq. 31d, as eq. 14)"),
+      field("thoc.fz_min_N", t.fz_min_N, kNonNegative, "N, normal force lower bound on f_mpc + delta_f (eq. 31d)"),
+      field("thoc.fz_max_N", t.fz_max_N, kPositive, "N, normal force upper bound on f_mpc + delta_f (eq. 31d)"),
+      field("thoc.l_toe_m", t.l_toe_m, kPositive, "m, ankle to toe contact (eq. 31d yaw-moment limit)"),
+      field("thoc.l_heel_m", t.l_heel_m, kPositive, "m, ankle to heel contact (eq. 31d yaw-moment limit)"),
+      field("thoc.torque_limit_fraction", t.torque_limit_fraction, open_closed(0.0, 1.0),
+            "fraction of the URDF effort limit used as the torque bound (eq. 31c)"),
+      field("thoc.regularization", t.regularization, kNonNegative,
+            "Tikhonov weight added to every level's Hessian (keeps it positive definite)"),
+
+      field("lmpc.kp_swing", l.kp_swing, kNonNegative, "1/s^2, swing foot task-space stiffness per unit mass"),
+      field("lmpc.kd_swing", l.kd_swing, kNonNegative, "1/s, swing foot task-space damping per unit mass"),
+      field("lmpc.swing_effective_mass_kg", l.swing_effective_mass_kg, kPositive,
+            "kg, mass that turns the task-space PD into a foot force"),
+
+      field("ankle.kp_Nm_per_rad", a.kp_Nm_per_rad, kNonNegative, "Nm/rad, foot-pitch motor stiffness in swing"),
+      field("ankle.kd_Nm_s_per_rad", a.kd_Nm_s_per_rad, kNonNegative, "Nm s/rad, foot-pitch motor damping in swing"),
+      field("ankle.max_torque_Nm", a.max_torque_Nm, kNonNegative, "Nm, foot-pitch motor torque limit"),
+
+      field("estimator.orientation.kp_per_s", o.kp_per_s, kAny,
+            "1/s, pull toward the IMU quaternion (crossover kp / 2 pi Hz); <= 0: passthrough"),
+      field("estimator.orientation.ki_per_s2", o.ki_per_s2, kNonNegative,
+            "1/s^2, gyro-bias learning gain (kp^2 / 4: critically damped); 0: off"),
+      field("estimator.orientation.initial_gyro_bias_B", o.initial_gyro_bias_B, kAny,
+            "rad/s, initial gyro bias in the IMU/base frame B (e.g. standstill calibration)"),
+      field("estimator.orientation.max_gyro_bias_radps", o.max_gyro_bias_radps, kNonNegative,
+            "rad/s, clamp on each gyro-bias component"),
+      field("estimator.orientation.max_gyro_radps", o.max_gyro_radps, kPositive,
+            "rad/s, gyro reading per axis above this is bad input (2000 deg/s MEMS range)"),
+      field("estimator.orientation.max_dt_s", o.max_dt_s, kPositive, "s, larger or non-positive dt is bad input"),
+
+      field("estimator.base.accel_noise_mps2_rtHz", b.accel_noise_mps2_rtHz, kPositive,
+            "m/s^2/sqrt(Hz), acceleration process noise density"),
+      field("estimator.base.accel_bias_rw_mps3_rtHz", b.accel_bias_rw_mps3_rtHz, kNonNegative,
+            "m/s^3/sqrt(Hz), accelerometer-bias random walk"),
+      field("estimator.base.foot_stance_rw_mps_rtHz", b.foot_stance_rw_mps_rtHz, kPositive,
+            "m/s/sqrt(Hz), stance-foot drift (micro-slip)"),
+      field("estimator.base.foot_swing_rw_mps_rtHz", b.foot_swing_rw_mps_rtHz, kPositive,
+            "m/s/sqrt(Hz), swing-foot random walk (lets it float)"),
+      field("estimator.base.kin_position_sigma_m", b.kin_position_sigma_m, kPositive,
+            "m, leg-kinematics foot position noise per sample"),
+      field("estimator.base.kin_velocity_sigma_mps", b.kin_velocity_sigma_mps, kPositive,
+            "m/s, stance foot-velocity noise per sample"),
+      field("estimator.base.foot_height_sigma_m", b.foot_height_sigma_m, kAny,
+            "m, soft ground-height anchor of stance feet per sample; <= 0: off"),
+      field("estimator.base.ground_height_m", b.ground_height_m, kAny,
+            "m, height the stance anchor pulls feet to (ankle over the sole: sole_height_m)"),
+      field("estimator.base.stance_threshold", b.stance_threshold, open_closed(0.0, 1.0),
+            "stance probability from which a foot is in stance"),
+      field("estimator.base.estimate_accel_bias", b.estimate_accel_bias, "estimate the accelerometer bias (false: 0)"),
+      field("estimator.base.initial_position_sigma_m", b.initial_position_sigma_m, kPositive,
+            "m, initial std of p_WB and of the feet"),
+      field("estimator.base.initial_velocity_sigma_mps", b.initial_velocity_sigma_mps, kPositive,
+            "m/s, initial std of v_WB_W"),
+      field("estimator.base.initial_accel_bias_sigma_mps2", b.initial_accel_bias_sigma_mps2, kNonNegative,
+            "m/s^2, initial std of the accelerometer bias (~30 mg)"),
+      field("estimator.base.initial_height_m", b.initial_height_m, kAny,
+            "m, base height at initialisation when no foot is in stance"),
+      field("estimator.base.max_dt_s", b.max_dt_s, kPositive, "s, larger or non-positive dt is bad input"),
+      field("estimator.base.max_specific_force_mps2", b.max_specific_force_mps2, kPositive,
+            "m/s^2, specific force per axis above this (16 g) is bad input"),
+      field("estimator.base.max_foot_distance_m", b.max_foot_distance_m, kPositive,
+            "m, |p_BF_B| above this (beyond any leg) is bad input"),
+      field("estimator.base.max_foot_speed_mps", b.max_foot_speed_mps, kPositive,
+            "m/s, |v_BF_B| above this is bad input"),
+      field("estimator.base.max_consecutive_bad_inputs", b.max_consecutive_bad_inputs, closed(1, 1e6),
+            "skipped ticks in a row after which the filter re-initialises"),
+      field("estimator.base.gravity_W", b.gravity_W, kAny, "m/s^2, gravity vector in W"),
+
+      field("contact_force.damping_ratio", c.damping_ratio, kNonNegative,
+            "Tikhonov lambda / sigma_max(J_ca') of the damped pseudo-inverse"),
+      field("contact_force.contact_on_N", c.contact_on_N, kAny, "N, f_z at or above which the contact flag turns on"),
+      field("contact_force.contact_off_N", c.contact_off_N, kAny,
+            "N, f_z at or below which the contact flag turns off, < contact_on_N"),
+      field("contact_force.filter_time_constant_s", c.filter_time_constant_s, kNonNegative,
+            "s, first-order low-pass on f_c before the flag; 0: off"),
+      field("contact_force.max_dt_s", c.max_dt_s, kPositive, "s, larger or non-positive dt is bad input"),
+  };
+}
+
+std::string parent_of(const std::string& key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string::npos ? std::string() : key.substr(0, dot);
+}
+std::string join(const std::string& parent, const std::string& child) {
+  return parent.empty() ? child : parent + "." + child;
+}
+/// "estimator.base" -> {"estimator", "base"}; "" -> {}.
+std::vector<std::string> split_key(const std::string& key) {
+  std::vector<std::string> parts;
+  for (std::size_t pos = 0; pos < key.size();) {
+    const std::size_t dot = std::min(key.find('.', pos), key.size());
+    parts.push_back(key.substr(pos, dot - pos));
+    pos = dot + 1;
+  }
+  return parts;
+}
+
+// ---------------------------------------------------------------------------
+// Parsing.
+
+/// Reads one YAML document into one ControllerSettings through the table.
+class Reader {
+ public:
+  Reader(const std::string& source, ControllerSettings& s) : source_(source), table_(bind(s)) {
+    for (std::size_t i = 0; i < table_.size(); ++i) {
+      by_key_[table_[i].key] = i;
+      for (std::string p = parent_of(table_[i].key); !p.empty(); p = parent_of(p)) groups_.insert(p);
+    }
+  }
+
+  void read(const YAML::Node& root) {
+    if (root.IsNull()) return;  // empty file: no overrides
+    if (!root.IsMap()) fail("", "expected a mapping of settings groups, got " + kind(root));
+    read_map(root, "");
+  }
+
+  [[noreturn]] void fail(const std::string& key_path, const std::string& what) const {
+    throw std::runtime_error(source_ + ": " + (key_path.empty() ? std::string("<root>") : key_path) + ": " + what);
+  }
+
+ private:
+  static std::string kind(const YAML::Node& n) {
+    if (n.IsNull()) return "nothing (null)";
+    if (n.IsSequence()) return "a list";
+    if (n.IsMap()) return "a mapping";
+    return "'" + n.Scalar() + "'";
+  }
+
+  /// Keys that may appear directly under group path (for the unknown-key message).
+  std::string children_of(const std::string& path) const {
+    std::set<std::string> names;
+    for (const Binding& b : table_) {
+      const std::string& k = b.key;
+      if (!path.empty() && k.compare(0, path.size() + 1, path + ".") != 0) continue;
+      const std::string rest = path.empty() ? k : k.substr(path.size() + 1);
+      names.insert(rest.substr(0, rest.find('.')));
+    }
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+  }
+
+  void read_map(const YAML::Node& map, const std::string& path) {
+    for (const auto& kv : map) {
+      if (!kv.first.IsScalar()) fail(path, "expected scalar keys, got " + kind(kv.first));
+      const std::string key = join(path, kv.first.Scalar());
+      if (!seen_.insert(key).second) fail(key, "duplicate key");
+      if (const auto it = by_key_.find(key); it != by_key_.end()) {
+        assign(table_[it->second], kv.second);
+      } else if (groups_.count(key)) {
+        if (kv.second.IsNull()) continue;  // "group:" with nothing under it
+        if (!kv.second.IsMap()) fail(key, "expected a mapping (settings group), got " + kind(kv.second));
+        read_map(kv.second, key);
+      } else {
+        fail(key, "unknown key (expected one of: " + children_of(path) + ")");
+      }
+    }
+  }
+
+  /// A scalar read as an int (integer) or a double, finite and inside r.
+  double number(const YAML::Node& n, const std::string& key, const Range& r, bool integer) const {
+    const std::string expected = "expected " + describe(r, integer ? "an integer" : "a finite number");
+    if (!n.IsScalar()) fail(key, expected + ", got " + kind(n));
+    if (n.Tag() == "!") fail(key, expected + ", got the quoted string '" + n.Scalar() + "'");
+    double v = 0.0;
+    try {
+      v = integer ? n.as<int>() : n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(key, expected + ", got " + kind(n));
+    }
+    if (!r.contains(v)) fail(key, expected + ", got " + n.Scalar());
+    return v;
+  }
+
+  void assign(const Binding& b, const YAML::Node& n) {
+    const std::string& key = b.key;
+    if (auto* d = std::get_if<double*>(&b.target)) {
+      **d = number(n, key, b.range, false);
+    } else if (auto* i = std::get_if<int*>(&b.target)) {
+      **i = static_cast<int>(number(n, key, b.range, true));
+    } else if (auto* f = std::get_if<bool*>(&b.target)) {
+      bool v = false;
+      if (!n.IsScalar() || n.Tag() == "!" || !YAML::convert<bool>::decode(n, v))
+        fail(key, "expected true or false, got " + kind(n));
+      **f = v;
+    } else if (auto* vec = std::get_if<VectorTarget>(&b.target)) {
+      const std::string expected =
+          "expected a list of " + std::to_string(vec->size) + " numbers (each " + describe(b.range, "a finite number") + ")";
+      if (!n.IsSequence()) fail(key, expected + ", got " + kind(n));
+      if (static_cast<int>(n.size()) != vec->size) fail(key, expected + ", got " + std::to_string(n.size()) + " elements");
+      for (int k = 0; k < vec->size; ++k)
+        vec->data[k] = number(n[k], key + "[" + std::to_string(k) + "]", b.range, false);
+    } else if (auto* layer = std::get_if<LowerLayer*>(&b.target)) {
+      std::string names;
+      for (const auto& [value, name] : kLowerLayerNames) {
+        if (n.IsScalar() && n.Scalar() == name) {
+          **layer = value;
+          return;
+        }
+        names += (names.empty() ? "" : " | ") + std::string(name);
+      }
+      fail(key, "expected one of " + names + ", got " + kind(n));
+    }
+  }
+
+  std::string source_;
+  std::vector<Binding> table_;
+  std::map<std::string, std::size_t> by_key_;
+  std::set<std::string> groups_;
+  std::set<std::string> seen_;
+};
+
+/// Runs one of the settings' own validate() functions; std::invalid_argument -> error naming the file.
+template <class F>
+void validated(const std::string& source, const char* group, F&& check) {
+  try {
+    check();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(source + ": " + group + ": " + e.what());
+  }
+}
+
+void validate_all(const std::string& source, const ControllerSettings& s) {
+  validated(source, "mpc", [&] { mpc::validate(s.mpc); });
+  validated(source, "gait", [&] { gait::validate(s.gait); });
+  validated(source, "swing", [&] { gait::SwingTrajectory check(s.swing); });  // its constructor validates
+  validated(source, "thoc", [&] { thoc::validate(s.thoc); });
+  validated(source, "estimator.orientation", [&] { estimation::validate(s.estimator.orientation); });
+  validated(source, "estimator.base", [&] { estimation::validate(s.estimator.base); });
+  validated(source, "contact_force", [&] { estimation::validate(s.contact_force); });
+  // The MPC step is also its period (mpc_settings.h): it must match the servo rate group.
+  const double mpc_period_s = s.servo_period_s * s.mpc_divider;
+  if (std::abs(mpc_period_s - s.mpc.dt_s) > 1e-9 * mpc_period_s)
+    throw std::runtime_error(source + ": mpc.dt_s: expected servo_period_s * mpc_divider = " +
+                             number_text(mpc_period_s) + " s (the MPC step is its period), got " +
+                             number_text(s.mpc.dt_s));
+}
+
+// ---------------------------------------------------------------------------
+// Output.
+
+std::string value_text(const Binding& b) {
+  if (auto* d = std::get_if<double*>(&b.target)) return number_text(**d);
+  if (auto* i = std::get_if<int*>(&b.target)) return std::to_string(**i);
+  if (auto* f = std::get_if<bool*>(&b.target)) return **f ? "true" : "false";
+  if (auto* vec = std::get_if<VectorTarget>(&b.target)) {
+    std::string s = "[";
+    for (int k = 0; k < vec->size; ++k) s += (k ? ", " : "") + number_text(vec->data[k]);
+    return s + "]";
+  }
+  const LowerLayer v = *std::get<LowerLayer*>(b.target);
+  for (const auto& [value, name] : kLowerLayerNames)
+    if (value == v) return name;
+  return "?";
+}
+
+}  // namespace
+
+ControllerSettings parse_controller_settings(const std::string& yaml_text, const std::string& source) {
+  ControllerSettings s;
+  Reader reader(source, s);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    reader.fail("", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  reader.read(root);
+  validate_all(source, s);
+  return s;
+}
+
+ControllerSettings load_controller_settings(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open controller settings file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_controller_settings(text.str(), path);
+}
+
+std::string dump_controller_settings(const ControllerSettings& settings) {
+  ControllerSettings copy = settings;
+  std::string out =
+      "# strider cascade-controller settings (docs/controller-config.md). Every key is optional: an absent\n"
+      "# key keeps the compiled default. Regenerate this list of defaults with\n"
+      "#   strider-controller-config --dump-defaults > config/controller/default.yaml\n\n";
+  std::vector<std::string> open;  // group levels of the previous key, outermost first
+  for (const Binding& b : bind(copy)) {
+    const std::vector<std::string> levels = split_key(parent_of(b.key));
+    // Open each group level of this key that the previous key was not in.
+    std::size_t common = 0;
+    while (common < open.size() && common < levels.size() && open[common] == levels[common]) ++common;
+    std::string path;
+    for (std::size_t d = 0; d < levels.size(); ++d) {
+      path = join(path, levels[d]);
+      if (d < common) continue;
+      const std::string indent(2 * d, ' ');
+      out += "\n";
+      if (const auto doc = kGroupDocs.find(path); doc != kGroupDocs.end()) out += indent + "# " + doc->second + "\n";
+      out += indent + levels[d] + ":\n";
+    }
+    open = levels;
+    const std::string indent(2 * levels.size(), ' ');
+    const std::string name = b.key.substr(b.key.rfind('.') + 1);  // npos + 1 == 0: top-level key
+    out += indent + "# " + b.doc + "\n" + indent + name + ": " + value_text(b) + "\n";
+  }
+  return out;
+}
+
+std::vector<std::string> controller_setting_keys() {
+  ControllerSettings s;
+  std::vector<std::string> keys;
+  for (const Binding& b : bind(s)) keys.push_back(b.key);
+  return keys;
+}
+
+std::vector<std::string> differing_controller_settings(const ControllerSettings& a, const ControllerSettings& b) {
+  ControllerSettings ca = a, cb = b;
+  const std::vector<Binding> ta = bind(ca), tb = bind(cb);
+  std::vector<std::string> diffs;
+  for (std::size_t i = 0; i < ta.size(); ++i) {
+    if (const auto* va = std::get_if<VectorTarget>(&ta[i].target)) {
+      const auto& vb = std::get<VectorTarget>(tb[i].target);
+      for (int k = 0; k < va->size; ++k)
+        if (va->data[k] != vb.data[k])
+          diffs.push_back(ta[i].key + "[" + std::to_string(k) + "]: " + number_text(va->data[k]) + " vs " +
+                          number_text(vb.data[k]));
+    } else if (value_text(ta[i]) != value_text(tb[i])) {
+      diffs.push_back(ta[i].key + ": " + value_text(ta[i]) + " vs " + value_text(tb[i]));
+    }
+  }
+  return diffs;
+}
+
+}  // namespace strider::controller
