@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <variant>
 
 namespace strider::controller {
@@ -119,6 +120,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
       field("sole_height_m", s.sole_height_m, kNonNegative,
             "m, ankle axis above the sole (estimator.base.ground_height_m is set separately)"),
       field("max_yaw_lead_rad", s.max_yaw_lead_rad, kPositive, "rad, desired yaw kept within this of the estimate"),
+      field("min_step_width_m", s.min_step_width_m, kNonNegative,
+            "m, lateral distance kept between the feet in the heading frame (foothold clamp after eq. 17)"),
       field("touchdown_clearance_m", s.touchdown_clearance_m, kNonNegative,
             "m, swing contact accepted only this close to the stance foot's height"),
       field("walk_start_s", s.walk_start_s, kNonNegative, "s, double support after reset before the first step"),
@@ -495,6 +498,24 @@ std::vector<std::string> controller_setting_keys() {
   std::vector<std::string> keys;
   for (const Binding& b : bind(s)) keys.push_back(b.key);
   return keys;
+}
+
+std::vector<BoundField> controller_setting_fields(const ControllerSettings& s) {
+  // bind() only takes addresses; nothing is written through them here.
+  std::vector<BoundField> fields;
+  for (const Binding& b : bind(const_cast<ControllerSettings&>(s))) {
+    const auto [address, bytes] = std::visit(
+        [](auto target) -> std::pair<const void*, std::size_t> {
+          if constexpr (std::is_same_v<decltype(target), VectorTarget>) {
+            return {target.data, sizeof(double) * static_cast<std::size_t>(target.size)};
+          } else {
+            return {target, sizeof(*target)};
+          }
+        },
+        b.target);
+    fields.push_back({b.key, address, bytes});
+  }
+  return fields;
 }
 
 std::vector<std::string> differing_controller_settings(const ControllerSettings& a, const ControllerSettings& b) {

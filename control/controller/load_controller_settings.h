@@ -7,6 +7,7 @@
 // expected a finite number >= 0, got -1". After reading, the settings' own
 // validate() functions run; their errors are rethrown prefixed with the file.
 // Set-up only: allocates and throws, never call from a real-time thread.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,15 @@ std::string dump_controller_settings(const ControllerSettings& s);
 
 /// Key paths ("mpc.q_diag", "estimator.base.max_dt_s", ...) of every bound field, in table order.
 std::vector<std::string> controller_setting_keys();
+
+/// Key path, address and size (bytes) of one bound field of a given ControllerSettings object.
+struct BoundField {
+  std::string key;
+  const void* address;
+  std::size_t bytes;
+};
+/// Every bound field of s in table order (table-coverage tests: each byte of s that is not padding is bound).
+std::vector<BoundField> controller_setting_fields(const ControllerSettings& s);
 
 /// Key paths whose values differ between a and b (exact comparison, element-wise for vectors), with
 /// both values: "thoc.kp_height: 300 vs 250". Empty when a and b agree on every bound field.
