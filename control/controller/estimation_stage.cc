@@ -13,7 +13,8 @@ EstimationStage::EstimationStage(const model::Model& model, const robot::RobotCo
       data_(model),
       estimator_(settings.estimator),
       contact_{estimation::ContactForceEstimator(settings.contact_force),
-               estimation::ContactForceEstimator(settings.contact_force)} {
+               estimation::ContactForceEstimator(settings.contact_force)},
+      touchdown_clearance_m_(settings.touchdown_clearance_m) {
   if (model.n_a != kNumJoints)
     throw std::invalid_argument(model.source + ": controller model must have 8 joints (ankles locked), has " +
                                 std::to_string(model.n_a));
@@ -63,6 +64,11 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
     state_.f_c_est[f] = c.f_c;
     feet[f].stance_probability = c.probability;
   }
+  // The quasi-static force estimate also sees a swinging leg's inertia: a foot
+  // clearly above the other one is not in stance, whatever its torques say.
+  const double z0 = (b.R_WB * feet[0].p_BF_B).z(), z1 = (b.R_WB * feet[1].p_BF_B).z();
+  if (z0 - z1 > touchdown_clearance_m_) feet[0].stance_probability = 0.0;
+  if (z1 - z0 > touchdown_clearance_m_) feet[1].stance_probability = 0.0;
 }
 
 void EstimationStage::reset(const SensorFrame& s, double base_height_m) {

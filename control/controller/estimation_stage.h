@@ -45,6 +45,7 @@ class EstimationStage {
   model::Data data_;
   estimation::StateEstimator estimator_;
   std::array<estimation::ContactForceEstimator, kNumFeet> contact_;
+  double touchdown_clearance_m_;
   std::array<int, kNumFeet> frame_{};
   Eigen::VectorXd q_, u_;
   Eigen::MatrixXd Jc_;
