@@ -83,8 +83,8 @@ def load_log(path):
         raise InputError(f"{path}: {len(rows)} data row(s), expected at least 2 to plot a time series")
     data = np.array(rows)
     log = {name: data[:, i] for i, name in enumerate(header)}
-    if np.any(np.diff(log["t_s"]) <= 0):
-        raise InputError(f"{path}: column t_s is not strictly increasing")
+    if not np.all(np.isfinite(log["t_s"])) or np.any(np.diff(log["t_s"]) <= 0):
+        raise InputError(f"{path}: column t_s is not finite and strictly increasing")
     return log
 
 
