@@ -11,6 +11,7 @@
 #include <new>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -149,33 +150,41 @@ TEST(ControllerSettingsYaml, TableBindsEveryByteOfControllerSettings) {
 // --- sparse overrides --------------------------------------------------------------------
 
 TEST(ControllerSettingsYaml, SparseOverrideChangesOnlyThoseFields) {
-  const std::string text = R"(
-lower_layer: lmpc
-thoc:
-  kp_height: 250
-  kp_swing: [800, 800, 700, 200]
-mpc:
-  q_diag: [3e6, 3e6, 1e7, 0, 0, 2e9, 1e3, 1e3, 1e4, 0, 0, 1e6, 0]
-estimator:
-  base:
-    estimate_accel_bias: false
-    max_consecutive_bad_inputs: 5
-)";
-  const ControllerSettings s = parse_controller_settings(text, "sparse.yaml");
+  // Override values are derived from the defaults so they differ whatever the defaults are.
   const ControllerSettings d;
+  auto num = [](double v) {
+    std::ostringstream o;
+    o.precision(17);
+    o << v;
+    return o.str();
+  };
+  mpc::StateVector q = d.mpc.q_diag;
+  q(5) = q(5) * 2.0 + 1.0;
+  std::string q_list;
+  for (int k = 0; k < mpc::kStateDim; ++k) q_list += (k ? ", " : "") + num(q(k));
+  const Eigen::Vector4d kp_swing = d.thoc.kp_swing + Eigen::Vector4d(1, 2, 3, 4);
+  const bool lmpc = d.lower_layer == LowerLayer::kThoc;
+  const std::string text = std::string("lower_layer: ") + (lmpc ? "lmpc" : "mpc_thoc") +
+                           "\nthoc:\n  kp_height: " + num(d.thoc.kp_height + 7.0) + "\n  kp_swing: [" +
+                           num(kp_swing(0)) + ", " + num(kp_swing(1)) + ", " + num(kp_swing(2)) + ", " +
+                           num(kp_swing(3)) + "]\nmpc:\n  q_diag: [" + q_list +
+                           "]\nestimator:\n  base:\n    estimate_accel_bias: " +
+                           (d.estimator.base.estimate_accel_bias ? "false" : "true") +
+                           "\n    max_consecutive_bad_inputs: " +
+                           std::to_string(d.estimator.base.max_consecutive_bad_inputs + 3) + "\n";
+  const ControllerSettings s = parse_controller_settings(text, "sparse.yaml");
   // The fields named in the file, read from the struct directly (not through the table).
-  EXPECT_EQ(s.lower_layer, LowerLayer::kJacobianTranspose);
-  EXPECT_EQ(s.thoc.kp_height, 250.0);
-  EXPECT_EQ(s.thoc.kp_swing, Eigen::Vector4d(800, 800, 700, 200));
-  EXPECT_EQ(s.mpc.q_diag(5), 2e9);
-  EXPECT_FALSE(s.estimator.base.estimate_accel_bias);
-  EXPECT_EQ(s.estimator.base.max_consecutive_bad_inputs, 5);
+  EXPECT_EQ(s.lower_layer, lmpc ? LowerLayer::kJacobianTranspose : LowerLayer::kThoc);
+  EXPECT_EQ(s.thoc.kp_height, d.thoc.kp_height + 7.0);
+  EXPECT_EQ(s.thoc.kp_swing, kp_swing);
+  EXPECT_EQ(s.mpc.q_diag, q);
+  EXPECT_EQ(s.estimator.base.estimate_accel_bias, !d.estimator.base.estimate_accel_bias);
+  EXPECT_EQ(s.estimator.base.max_consecutive_bad_inputs, d.estimator.base.max_consecutive_bad_inputs + 3);
   // Neighbours keep their defaults.
   EXPECT_EQ(s.thoc.kd_height, d.thoc.kd_height);
   EXPECT_EQ(s.mpc.r_diag, d.mpc.r_diag);
   EXPECT_EQ(s.estimator.base.max_dt_s, d.estimator.base.max_dt_s);
-  // And nothing else moved: exactly these keys differ (kp_swing in two elements, q_diag[5] unchanged
-  // elsewhere), in table order.
+  // And nothing else moved: exactly these keys differ, in table order.
   std::vector<std::string> keys;
   for (const std::string& diff : differing_controller_settings(s, d)) keys.push_back(diff.substr(0, diff.find(':')));
   const std::vector<std::string> expected = {"lower_layer",
@@ -187,8 +196,7 @@ estimator:
                                              "thoc.kp_swing[3]",
                                              "estimator.base.estimate_accel_bias",
                                              "estimator.base.max_consecutive_bad_inputs"};
-  if (d.thoc.kp_swing(0) == 800.0) GTEST_SKIP() << "defaults changed to the override values; update the test";
-  EXPECT_EQ(keys, expected);
+  EXPECT_EQ(keys, expected) << text;
 }
 
 // --- errors ------------------------------------------------------------------------------
