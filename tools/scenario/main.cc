@@ -9,6 +9,7 @@
 #include <iostream>
 #include <string>
 
+#include "control/controller/load_controller_settings.h"
 #include "tools/scenario/scenario.h"
 #include "tools/scenario/sil_run.h"
 
@@ -21,6 +22,7 @@ void usage(std::FILE* f) {
                "                        hil: plant and striderd on a CAN bus (needs striderd)\n"
                "  --clock lockstep|realtime  lockstep: as fast as possible, deterministic (default)\n"
                "  --robot FILE          robot YAML (default: config/robot/strider.yaml under the source tree)\n"
+               "  --controller FILE     controller settings YAML (default: config/controller/default.yaml)\n"
                "  --no-plots            skip the PNG plots\n"
                "Writes DIR/report.json (metrics from the plant's ground truth), DIR/log.csv and plots.\n"
                "Exit status: 0 when the run completed and the report was written, whatever the robot did;\n"
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
   }
   std::string scenario_path, out_dir, mode = "sil", clock = "lockstep";
   std::string robot = std::string(STRIDER_SOURCE_DIR) + "/config/robot/strider.yaml";
+  std::string controller = std::string(STRIDER_SOURCE_DIR) + "/config/controller/default.yaml";
   bool plots = true;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
@@ -56,6 +59,7 @@ int main(int argc, char** argv) {
     else if (a == "--mode") mode = value("--mode");
     else if (a == "--clock") clock = value("--clock");
     else if (a == "--robot") robot = value("--robot");
+    else if (a == "--controller") controller = value("--controller");
     else if (a == "--no-plots") plots = false;
     else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "strider-scenario: unknown option '%s'\n", a.c_str());
@@ -95,6 +99,12 @@ int main(int argc, char** argv) {
   }
   SilOptions opt;
   opt.robot_yaml = robot;
+  try {
+    opt.controller = strider::controller::load_controller_settings(controller);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "strider-scenario: %s\n", e.what());
+    return 2;
+  }
   opt.realtime = clock == "realtime";
   opt.progress = [&](double t, double d) {
     std::fprintf(stderr, "\r%s: t = %5.1f / %.1f s", sc.name.c_str(), t, d);

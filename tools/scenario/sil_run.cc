@@ -20,6 +20,8 @@ Eigen::Vector3d rpy_of(const Eigen::Quaterniond& q) {
   return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
 }
 
+}  // namespace
+
 // The robot's sensors as the controller's sensor frame (the drivers do this on the robot).
 void to_frame(const plant::SensorReadings& r, controller::SensorFrame& s) {
   s.t_s = r.t_s;
@@ -43,6 +45,8 @@ void to_plant(const controller::ActuatorCommand& a, plant::ActuatorCommands& c) 
   }
   c.ankle_tau_Nm = a.ankle_tau_Nm;
 }
+
+namespace {
 
 TruthSample truth_sample(const plant::GroundTruth& g) {
   TruthSample t;

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "control/controller/controller_settings.h"
+#include "control/controller/stage_types.h"
+#include "sim_plant/plant/plant_types.h"
 #include "tools/scenario/metrics.h"
 #include "tools/scenario/scenario.h"
 
@@ -50,6 +52,11 @@ struct SilOptions {
   bool realtime = false;                       ///< pace the loop to the wall clock (else lockstep, as fast as possible)
   std::function<void(double t_s, double duration_s)> progress;  ///< called about once per simulated second
 };
+
+/// Plant sensor read-out -> the controller's sensor frame (what the drivers do on the robot). Real-time safe.
+void to_frame(const plant::SensorReadings& r, controller::SensorFrame& s);
+/// Controller output -> plant actuator commands. Real-time safe.
+void to_plant(const controller::ActuatorCommand& a, plant::ActuatorCommands& c);
 
 /// Run the scenario. Throws std::runtime_error on configuration errors.
 SilResult run_sil(const Scenario& scenario, const SilOptions& options);

@@ -1,0 +1,119 @@
+// Closed-loop SIL tests: plant (MuJoCo + actuator and sensor models) and the
+// cascade controller in one process; judged on the plant's ground truth.
+#include <gtest/gtest.h>
+
+#include "control/controller/cascade_controller.h"
+#include "control/robot/load_robot_config.h"
+#include "sim_plant/plant/plant_sim.h"
+#include "tests/support/alloc_counter.h"
+#include "tests/support/test_paths.h"
+#include "tools/scenario/sil_run.h"
+
+namespace strider::scenario {
+namespace {
+
+SilOptions options() {
+  SilOptions o;
+  o.robot_yaml = test::source_path("config/robot/strider.yaml");
+  return o;
+}
+
+// Stepping in place with the torque-source actuator and the debugging
+// ground-truth estimator: the controller core (gait, foot placement, MPC,
+// THOC) must keep the robot up and at height. This is what the controller
+// achieves today; the hydraulic + Kalman-filter cases are tracked in issue 4.
+TEST(ClosedLoop, SteppingInPlaceIdealActuatorGroundTruthEstimator) {
+  const Scenario sc = parse_scenario(R"(
+name: stepping_ideal_truth
+duration_s: 4.0
+height_m: 0.75
+controller: mpc_thoc
+estimator: ground_truth
+command:
+  - {t: 0.0, vx: 0.0}
+plant: {actuator: ideal}
+)", "stepping_ideal_truth");
+  const SilResult r = run_sil(sc, options());
+  ASSERT_TRUE(r.completed);
+  EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  EXPECT_NEAR(r.metrics.duration_s, 4.0, 0.011);
+  // THOC's height task (Kp = 300) holds the base within 2 cm of 0.75 m.
+  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);
+  EXPECT_GT(r.metrics.height_min_m, 0.70);
+  EXPECT_LT(r.metrics.roll_abs_max_rad, 0.2);
+  EXPECT_LT(r.metrics.pitch_abs_max_rad, 0.2);
+  // Timing was recorded at both rates.
+  EXPECT_GT(r.timing.mpc_solve_us.size(), 350u);
+  EXPECT_GT(r.timing.thoc_solve_us.size(), 1900u);
+}
+
+// Lockstep runs are deterministic: the same scenario twice gives bit-identical
+// ground truth (STYLE.md 10).
+TEST(ClosedLoop, LockstepRunIsBitIdenticalWhenRepeated) {
+  const Scenario sc = parse_scenario(R"(
+name: determinism
+duration_s: 1.0
+command:
+  - {t: 0.0, vx: 0.0}
+plant: {actuator: hydraulic, seed: 7}
+)", "determinism");
+  const SilResult a = run_sil(sc, options());
+  const SilResult b = run_sil(sc, options());
+  ASSERT_EQ(a.log.size(), b.log.size());
+  ASSERT_FALSE(a.log.empty());
+  for (std::size_t i = 0; i < a.log.size(); ++i) {
+    ASSERT_EQ(a.log[i].truth.p_WB, b.log[i].truth.p_WB) << "row " << i;
+    ASSERT_EQ(a.log[i].truth.v_WB_W, b.log[i].truth.v_WB_W) << "row " << i;
+    ASSERT_EQ(a.log[i].tau_Nm, b.log[i].tau_Nm) << "row " << i;
+  }
+}
+
+// The controller's estimate is not the truth in the default configuration:
+// with the Kalman filter the estimated and true base velocities differ by the
+// sensor noise (if they were identical the controller would be reading truth).
+TEST(ClosedLoop, DefaultEstimatorIsNotGroundTruth) {
+  const Scenario sc = parse_scenario(R"(
+name: kf
+duration_s: 0.3
+command:
+  - {t: 0.0, vx: 0.0}
+)", "kf");
+  ASSERT_EQ(sc.estimator, EstimatorKind::kKalman);
+  SilOptions o = options();
+  o.controller.walk_start_s = 1.0;  // stay in double support for the whole 0.3 s
+  const SilResult r = run_sil(sc, o);
+  double diff = 0.0;
+  for (const LogRow& row : r.log) diff = std::max(diff, (row.v_est_W - row.truth.v_WB_W).norm());
+  EXPECT_GT(diff, 1e-4);
+  // While standing it tracks the truth: the base drifts backwards at up to
+  // ~0.1 m/s (passive ankles); the filter follows within 5 cm/s.
+  EXPECT_LT(diff, 0.05);
+}
+
+// The whole controller tick (estimation, MPC, THOC, servo) allocates nothing
+// once constructed, on the ticks where every rate group runs (STYLE.md 2).
+TEST(ClosedLoop, ControllerTickDoesNotAllocate) {
+  const robot::RobotConfig robot = robot::load_robot_config(test::source_path("config/robot/strider.yaml"));
+  const model::Model model = controller::load_controller_model(robot);
+  plant::PlantSim sim;
+  sim.configure(robot, plant::PlantOptions{});
+  sim.reset();
+  controller::CascadeController ctrl(model, robot, controller::ControllerSettings{});
+  controller::SensorFrame frame;
+  to_frame(sim.sensors(), frame);
+  ctrl.reset(frame, 0.75);
+  controller::MotionCommand cmd;
+  plant::ActuatorCommands pc;
+  auto tick = [&] {
+    to_frame(sim.sensors(), frame);
+    to_plant(ctrl.tick(frame, cmd), pc);
+    sim.step(pc);
+  };
+  for (int k = 0; k < 200; ++k) tick();  // past start-up: stepping, swing and stance both seen
+  test::AllocationGuard guard;
+  for (int k = 0; k < 100; ++k) tick();
+  EXPECT_EQ(guard.count(), 0u);
+}
+
+}  // namespace
+}  // namespace strider::scenario
