@@ -137,6 +137,8 @@ ankle:
   kd_Nm_s_per_rad: 0.4
   # Nm, foot-pitch motor torque limit
   max_torque_Nm: 10
+  # Nm s/rad, viscous ankle torque in stance (no stiffness: the ankle stays limp)
+  stance_damping_Nm_s_per_rad: 0
 
 # State estimator (section 4, docs/estimation.md).
 estimator:

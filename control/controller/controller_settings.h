@@ -28,6 +28,7 @@ struct AnkleMotorSettings {
   double kp_Nm_per_rad = 15.0;
   double kd_Nm_s_per_rad = 0.4;
   double max_torque_Nm = 10.0;
+  double stance_damping_Nm_s_per_rad = 0.0;  ///< "limp" in stance: viscous only, no stiffness
 };
 
 struct ControllerSettings {

@@ -64,11 +64,15 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
     state_.f_c_est[f] = c.f_c;
     feet[f].stance_probability = c.probability;
   }
-  // The quasi-static force estimate also sees a swinging leg's inertia: a foot
-  // clearly above the other one is not in stance, whatever its torques say.
+  // The quasi-static force estimate also sees a swinging leg's inertia, so the
+  // filter takes stance from the gait's contact state (itself driven by the
+  // force estimate, with hysteresis and a kinematic touchdown gate), and a foot
+  // clearly above the other one is never in stance.
   const double z0 = (b.R_WB * feet[0].p_BF_B).z(), z1 = (b.R_WB * feet[1].p_BF_B).z();
-  if (z0 - z1 > touchdown_clearance_m_) feet[0].stance_probability = 0.0;
-  if (z1 - z0 > touchdown_clearance_m_) feet[1].stance_probability = 0.0;
+  for (int f = 0; f < kNumFeet; ++f) {
+    const double above = f == 0 ? z0 - z1 : z1 - z0;
+    feet[f].stance_probability = (stance_[f] && above <= touchdown_clearance_m_) ? 1.0 : 0.0;
+  }
 }
 
 void EstimationStage::reset(const SensorFrame& s, double base_height_m) {
@@ -76,7 +80,7 @@ void EstimationStage::reset(const SensorFrame& s, double base_height_m) {
   estimation::ImuSample imu = s.imu;
   estimator_.update(imu, feet, 1e-3);  // initialises the orientation from the IMU
   for (auto& c : contact_) c.reset();
-  update(s, 1e-3);
+  update(s, 1e-3, {true, true});
   kinematics(s, feet, 1e-3);
   for (auto& f : feet) f.stance_probability = 1.0;
   estimator_.reset_base(Eigen::Vector3d(0.0, 0.0, base_height_m), Eigen::Vector3d::Zero(), feet);
@@ -84,7 +88,9 @@ void EstimationStage::reset(const SensorFrame& s, double base_height_m) {
 }
 
 const EstimatedState& EstimationStage::update(const SensorFrame& s, double dt_s,
+                                              const std::array<bool, kNumFeet>& stance,
                                               const estimation::BaseState* base_override) {
+  stance_ = stance;
   state_.t_s = s.t_s;
   state_.q_rad = s.q_rad;
   state_.qd_rad_s = s.qd_rad_s;
@@ -101,8 +107,11 @@ const EstimatedState& EstimationStage::update(const SensorFrame& s, double dt_s,
   const estimation::EstimatorStatus st = estimator_.update(s.imu, feet, dt_s);
   if (st == estimation::EstimatorStatus::kBadInput || st == estimation::EstimatorStatus::kReset) ++bad_ticks_;
   state_.base = base_override ? *base_override : estimator_.state();
-  for (int f = 0; f < kNumFeet; ++f)
-    state_.p_WA[f] = state_.base.p_WB + state_.base.R_WB * feet[f].p_BF_B;
+  for (int f = 0; f < kNumFeet; ++f) {
+    const Eigen::Vector3d p_BF_W = state_.base.R_WB * feet[f].p_BF_B;
+    state_.p_WA[f] = state_.base.p_WB + p_BF_W;
+    state_.v_WB_kin_W[f] = -(state_.base.w_WB_W.cross(p_BF_W) + state_.base.R_WB * feet[f].v_BF_B);
+  }
   state_.valid = state_.base.valid;
   return state_;
 }

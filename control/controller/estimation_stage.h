@@ -29,9 +29,10 @@ class EstimationStage {
   void reset(const SensorFrame& s, double base_height_m);
 
   /// One servo tick of dt_s. Real-time safe; writes and returns state().
-  /// `base_override` (debugging in simulation only, never on the robot): use this
-  /// base state instead of the filter's; the filter still runs.
-  const EstimatedState& update(const SensorFrame& s, double dt_s,
+  /// `stance`: the gait's latest contact state (from the THOC stage), used as the
+  /// filter's stance flags. `base_override` (debugging in simulation only, never on
+  /// the robot): use this base state instead of the filter's; the filter still runs.
+  const EstimatedState& update(const SensorFrame& s, double dt_s, const std::array<bool, kNumFeet>& stance,
                                const estimation::BaseState* base_override = nullptr);
 
   const EstimatedState& state() const { return state_; }
@@ -46,6 +47,7 @@ class EstimationStage {
   estimation::StateEstimator estimator_;
   std::array<estimation::ContactForceEstimator, kNumFeet> contact_;
   double touchdown_clearance_m_;
+  std::array<bool, kNumFeet> stance_{true, true};
   std::array<int, kNumFeet> frame_{};
   Eigen::VectorXd q_, u_;
   Eigen::MatrixXd Jc_;

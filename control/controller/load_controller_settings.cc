@@ -201,6 +201,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
       field("ankle.kp_Nm_per_rad", a.kp_Nm_per_rad, kNonNegative, "Nm/rad, foot-pitch motor stiffness in swing"),
       field("ankle.kd_Nm_s_per_rad", a.kd_Nm_s_per_rad, kNonNegative, "Nm s/rad, foot-pitch motor damping in swing"),
       field("ankle.max_torque_Nm", a.max_torque_Nm, kNonNegative, "Nm, foot-pitch motor torque limit"),
+      field("ankle.stance_damping_Nm_s_per_rad", a.stance_damping_Nm_s_per_rad, kNonNegative,
+            "Nm s/rad, viscous ankle torque in stance (no stiffness: the ankle stays limp)"),
 
       field("estimator.orientation.kp_per_s", o.kp_per_s, kAny,
             "1/s, pull toward the IMU quaternion (crossover kp / 2 pi Hz); <= 0: passthrough"),

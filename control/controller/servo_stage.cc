@@ -29,7 +29,10 @@ const ActuatorCommand& ServoStage::update(const TorqueCommand& torque, const Sen
   const AnkleMotorSettings& a = settings_.ankle;
   for (int f = 0; f < kNumFeet; ++f) {
     if (torque.stance[f]) {
-      out_.ankle_tau_Nm[f] = 0.0;  // limp in stance
+      // Limp in stance (no pitch moment, the strip foot follows the ground), with
+      // optional damping against toe-heel rocking.
+      out_.ankle_tau_Nm[f] = std::clamp(-a.stance_damping_Nm_s_per_rad * s.ankle_qd_rad_s[f], -a.max_torque_Nm,
+                                        a.max_torque_Nm);
       continue;
     }
     const double pitch_W = est.base.rpy_rad.y() + s.q_rad[4 * f + 2] + s.q_rad[4 * f + 3] + s.ankle_q_rad[f];

@@ -147,6 +147,7 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
       row.cmd = sc.command.at(g.t_s);
       const controller::EstimatedState& est = ctrl.estimate();
       row.v_est_W = est.base.v_WB_W;
+      row.v_kin_W = est.v_WB_kin_W;
       row.z_est_m = est.base.p_WB.z();
       row.rpy_est_rad = est.base.rpy_rad;
       row.f_foot_true_W_N = g.f_foot_W_N;
@@ -244,7 +245,8 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
          "tau_l_hip_yaw,tau_l_hip_roll,tau_l_hip_pitch,tau_l_knee,tau_r_hip_yaw,tau_r_hip_roll,tau_r_hip_pitch,"
          "tau_r_knee,stance_l,stance_r,fz_est_l_N,fz_est_r_N,"
          "ankle_x_l,ankle_y_l,ankle_z_l,ankle_x_r,ankle_y_r,ankle_z_r,hold_x_l,hold_y_l,hold_z_l,hold_x_r,hold_y_r,hold_z_r,"
-         "res_l1,res_l2,res_l3,res_l4,res_l5,res_l6,sw_x_l,sw_y_l,sw_z_l,sw_x_r,sw_y_r,sw_z_r\n";
+         "res_l1,res_l2,res_l3,res_l4,res_l5,res_l6,sw_x_l,sw_y_l,sw_z_l,sw_x_r,sw_y_r,sw_z_r,"
+         "vkin_x_l,vkin_y_l,vkin_z_l,vkin_x_r,vkin_y_r,vkin_z_r\n";
   char buf[64];
   auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, "%.6g,", v);
@@ -280,6 +282,7 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
       out << buf;
     }
     put_feet(r.swing_des_W);
+    put_feet(r.v_kin_W);
     out << '\n';
   }
   if (!out) throw std::runtime_error(path + ": write failed");

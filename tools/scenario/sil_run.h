@@ -32,6 +32,7 @@ struct LogRow {
   std::array<Eigen::Vector3d, 2> foothold_W{};         ///< planner's foothold targets, W
   std::array<double, 6> thoc_level_residual{};         ///< ||A_i X - b_i|| per THOC level (eq. 31a)
   std::array<Eigen::Vector3d, 2> swing_des_W{};        ///< swing trajectory point (eq. 18), W
+  std::array<Eigen::Vector3d, 2> v_kin_W{};            ///< base velocity from each leg's kinematics, W
 };
 
 struct TimingStats {
