@@ -44,7 +44,7 @@ mpc:
   # true: input cost ||u - u_weight||_R about the stance weight share; false: ||u||_R as in eq. 13a
   r_about_weight_share: true
   # friction coefficient (eq. 14b-c), section 6: 0.6
-  mu: 0.6
+  mu: 0.45
   # N, normal force lower bound (eq. 14a)
   fz_min_N: 0
   # N, normal force upper bound (eq. 14a), section 6: 600
@@ -74,7 +74,7 @@ gait:
 # Raibert foot placement, eq. 17.
 foot_placement:
   # s, Raibert velocity-error gain k (eq. 17)
-  k_raibert_s: 0.2
+  k_raibert_s: 0.1
   # m, foothold target below the stance plane (eq. 17 z), paper: 10 mm
   touchdown_depth_m: 0.01
   # m, largest horizontal foothold distance from the hip's ground projection
@@ -106,7 +106,7 @@ thoc:
   # 1/s, swing foot [x, y, z, yaw] damping (eq. 26); section 6: 0.5 diag(1, 1, 1, 7), stiffer here
   kd_swing: [60, 60, 60, 30]
   # friction coefficient of the contact limits (eq. 31d, as eq. 14)
-  mu: 0.6
+  mu: 0.45
   # N, normal force lower bound on f_mpc + delta_f (eq. 31d)
   fz_min_N: 0
   # N, normal force upper bound on f_mpc + delta_f (eq. 31d)

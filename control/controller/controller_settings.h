@@ -34,7 +34,11 @@ struct AnkleMotorSettings {
 struct ControllerSettings {
   ControllerSettings() {
     estimator.base.ground_height_m = sole_height_m;  // stance anchor: ankle over the sole
-    foot_placement.k_raibert_s = 0.2;               // docs/controller.md: LIP deadbeat ~0.26 s at T = 0.25 s
+    foot_placement.k_raibert_s = 0.1;               // docs/controller.md: tuned in SIL (LIP-stable range)
+    // Friction margin: plan on mu = 0.45 against the ground's 0.6, so the stance
+    // foot's lateral force (which steers roll) does not ride the slip limit.
+    mpc.mu = 0.45;
+    thoc.mu = 0.45;
   }
 
   LowerLayer lower_layer = LowerLayer::kThoc;

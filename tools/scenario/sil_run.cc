@@ -151,6 +151,10 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
       row.z_est_m = est.base.p_WB.z();
       row.rpy_est_rad = est.base.rpy_rad;
       row.f_foot_true_W_N = g.f_foot_W_N;
+      for (int f = 0; f < 2; ++f) {
+        row.fz_toe_true_N[f] = g.f_toe_W_N[f].z();
+        row.fz_heel_true_N[f] = g.f_heel_W_N[f].z();
+      }
       for (int i = 0; i < 8; ++i) {
         row.f_mpc[i] = ctrl.plan().f_mpc[i];
         row.f_total[i] = ctrl.torque().f_total[i];
@@ -246,7 +250,7 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
          "tau_r_knee,stance_l,stance_r,fz_est_l_N,fz_est_r_N,"
          "ankle_x_l,ankle_y_l,ankle_z_l,ankle_x_r,ankle_y_r,ankle_z_r,hold_x_l,hold_y_l,hold_z_l,hold_x_r,hold_y_r,hold_z_r,"
          "res_l1,res_l2,res_l3,res_l4,res_l5,res_l6,sw_x_l,sw_y_l,sw_z_l,sw_x_r,sw_y_r,sw_z_r,"
-         "vkin_x_l,vkin_y_l,vkin_z_l,vkin_x_r,vkin_y_r,vkin_z_r\n";
+         "vkin_x_l,vkin_y_l,vkin_z_l,vkin_x_r,vkin_y_r,vkin_z_r,fz_toe_l,fz_toe_r,fz_heel_l,fz_heel_r\n";
   char buf[64];
   auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, "%.6g,", v);
@@ -283,6 +287,11 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
     }
     put_feet(r.swing_des_W);
     put_feet(r.v_kin_W);
+    for (const auto* v : {&r.fz_toe_true_N, &r.fz_heel_true_N})
+      for (int f = 0; f < 2; ++f) {
+        std::snprintf(buf, sizeof buf, ",%.6g", (*v)[f]);
+        out << buf;
+      }
     out << '\n';
   }
   if (!out) throw std::runtime_error(path + ": write failed");
