@@ -94,9 +94,9 @@ swing:
 # Task-hierarchical whole-body QP (THOC), section 5.3 (eq. 19-32), gains section 6 / docs/thoc.md.
 thoc:
   # 1/s^2, base roll/pitch/yaw stiffness (eq. 24), section 6: 20 diag(3, 3, 1)
-  kp_posture: [60, 60, 20]
+  kp_posture: [60, 60, 60]
   # 1/s, base roll/pitch/yaw damping (eq. 24), section 6: 2 diag(3, 3, 1)
-  kd_posture: [6, 6, 2]
+  kd_posture: [6, 6, 6]
   # 1/s^2, base height stiffness (eq. 24), section 6: 300
   kp_height: 300
   # 1/s, base height damping (eq. 24), section 6: 30

@@ -6,9 +6,10 @@
 namespace strider::thoc {
 
 struct ThocSettings {
-  /// Base posture PD (eq. 24), roll/pitch/yaw: section 6 Kp = 20 diag(3,3,1), Kd = 2 diag(3,3,1).
-  Eigen::Vector3d kp_posture{60.0, 60.0, 20.0};    ///< 1/s^2
-  Eigen::Vector3d kd_posture{6.0, 6.0, 2.0};       ///< 1/s
+  /// Base posture PD (eq. 24), roll/pitch/yaw. Section 6: Kp = 20 diag(3,3,1), Kd = 2 diag(3,3,1);
+  /// yaw raised to the roll/pitch values (SIL: yaw wandered 0.6 rad at 0.5 m/s with 20/2, docs/controller.md).
+  Eigen::Vector3d kp_posture{60.0, 60.0, 60.0};    ///< 1/s^2
+  Eigen::Vector3d kd_posture{6.0, 6.0, 6.0};       ///< 1/s
   /// Base height PD (eq. 24): section 6 Kp = 300, Kd = 30.
   double kp_height = 300.0;                        ///< 1/s^2
   double kd_height = 30.0;                         ///< 1/s

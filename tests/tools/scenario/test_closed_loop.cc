@@ -25,7 +25,7 @@ SilOptions options() {
 TEST(ClosedLoop, SteppingInPlaceIdealActuatorGroundTruthEstimator) {
   const Scenario sc = parse_scenario(R"(
 name: stepping_ideal_truth
-duration_s: 4.0
+duration_s: 6.0
 height_m: 0.75
 controller: mpc_thoc
 estimator: ground_truth
@@ -36,15 +36,38 @@ plant: {actuator: ideal}
   const SilResult r = run_sil(sc, options());
   ASSERT_TRUE(r.completed);
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
-  EXPECT_NEAR(r.metrics.duration_s, 4.0, 0.011);
-  // THOC's height task (Kp = 300) holds the base within 2 cm of 0.75 m.
-  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);
-  EXPECT_GT(r.metrics.height_min_m, 0.70);
+  EXPECT_NEAR(r.metrics.duration_s, 6.0, 0.011);
+  // THOC's height task (Kp = 300) holds the base within 1 cm of 0.75 m.
+  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.01);
+  EXPECT_GT(r.metrics.height_min_m, 0.72);
   EXPECT_LT(r.metrics.roll_abs_max_rad, 0.2);
   EXPECT_LT(r.metrics.pitch_abs_max_rad, 0.2);
   // Timing was recorded at both rates.
-  EXPECT_GT(r.timing.mpc_solve_us.size(), 350u);
-  EXPECT_GT(r.timing.thoc_solve_us.size(), 1900u);
+  EXPECT_GT(r.timing.mpc_solve_us.size(), 590u);
+  EXPECT_GT(r.timing.thoc_solve_us.size(), 2990u);
+}
+
+// Walking forward at 0.5 m/s (quintic ramp over 4 s), same configuration: the
+// robot stays up and follows the command.
+TEST(ClosedLoop, WalksAtHalfMetrePerSecondIdealActuatorGroundTruthEstimator) {
+  const Scenario sc = parse_scenario(R"(
+name: walk_ideal_truth
+duration_s: 8.0
+height_m: 0.75
+controller: mpc_thoc
+estimator: ground_truth
+command:
+  - {t: 0.0, vx: 0.0}
+  - {t: 4.0, vx: 0.5, shape: quintic}
+  - {t: 8.0, vx: 0.5}
+plant: {actuator: ideal}
+)", "walk_ideal_truth");
+  const SilResult r = run_sil(sc, options());
+  EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  // Tracked within the report's 0.15 m/s tolerance up to the full command.
+  EXPECT_GE(r.metrics.max_tracked_speed_mps, 0.45);
+  EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 0.5, 0.15);
+  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.01);
 }
 
 // Lockstep runs are deterministic: the same scenario twice gives bit-identical
