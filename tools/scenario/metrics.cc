@@ -109,6 +109,7 @@ Metrics compute_metrics(const Scenario& sc, const std::vector<TruthSample>& s) {
     m.yaw_abs_max_rad = std::max(m.yaw_abs_max_rad, std::abs(wrap_pi(s[i].rpy_rad.z() - cmd.yaw[i])));
     ++cnt;
   }
+  m.settled_samples = cnt;
   if (cnt) {
     m.vx_rms_error_mps = std::sqrt(err2 / cnt);
     m.height_mean_m = hsum / cnt;

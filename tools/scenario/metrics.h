@@ -35,6 +35,8 @@ struct Metrics {
   double height_mean_m = 0.0, height_min_m = 0.0, height_max_m = 0.0;  ///< after the first 2 s
   double roll_abs_max_rad = 0.0, pitch_abs_max_rad = 0.0, yaw_abs_max_rad = 0.0;  ///< after 2 s; yaw vs commanded heading
   double lateral_drift_m = 0.0;          ///< final offset from the commanded path, perpendicular to the heading
+  int settled_samples = 0;               ///< samples after the first 2 s (0: the run ended before; the
+                                         ///< after-2 s metrics are then undefined and reported as null)
   std::vector<DisturbanceOutcome> disturbances;
 };
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -210,11 +211,15 @@ void write_report(const std::string& dir, const Scenario& sc, const SilResult& r
   j.key("duration_s").value(m.duration_s).key("completed").value(r.completed);
   j.key("fell").value(m.fell).key("fall_time_s").value(m.fall_time_s);
   j.key("vx_cmd_final_mps").value(m.vx_cmd_final_mps).key("vx_mean_last2s_mps").value(m.vx_mean_last2s_mps);
-  j.key("vx_rms_error_mps").value(m.vx_rms_error_mps).key("max_tracked_speed_mps").value(m.max_tracked_speed_mps);
-  j.key("height_mean_m").value(m.height_mean_m).key("height_min_m").value(m.height_min_m);
-  j.key("height_max_m").value(m.height_max_m);
-  j.key("roll_abs_max_rad").value(m.roll_abs_max_rad).key("pitch_abs_max_rad").value(m.pitch_abs_max_rad);
-  j.key("yaw_abs_max_rad").value(m.yaw_abs_max_rad).key("lateral_drift_m").value(m.lateral_drift_m);
+  // Metrics judged after the first 2 s are null when the run ended before then.
+  const auto settled = [&](double v) { return m.settled_samples > 0 ? std::optional<double>(v) : std::nullopt; };
+  j.key("vx_rms_error_mps").value(settled(m.vx_rms_error_mps));
+  j.key("max_tracked_speed_mps").value(m.max_tracked_speed_mps);
+  j.key("height_mean_m").value(settled(m.height_mean_m)).key("height_min_m").value(settled(m.height_min_m));
+  j.key("height_max_m").value(settled(m.height_max_m));
+  j.key("roll_abs_max_rad").value(settled(m.roll_abs_max_rad));
+  j.key("pitch_abs_max_rad").value(settled(m.pitch_abs_max_rad));
+  j.key("yaw_abs_max_rad").value(settled(m.yaw_abs_max_rad)).key("lateral_drift_m").value(m.lateral_drift_m);
   j.key("disturbances").begin_array();
   for (const DisturbanceOutcome& d : m.disturbances) {
     j.begin_object();

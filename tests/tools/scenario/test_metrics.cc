@@ -78,6 +78,14 @@ TEST(Metrics, FallIsDetectedAndDisturbanceNotSurvived) {
   ASSERT_TRUE(m.fall_time_s.has_value());
   EXPECT_NEAR(*m.fall_time_s, 8.0, 0.006);
   EXPECT_FALSE(m.disturbances[0].survived);
+  EXPECT_GT(m.settled_samples, 0);
+}
+
+TEST(Metrics, RunEndingBeforeTwoSecondsHasNoSettledSamples) {
+  const Scenario sc = ramp_scenario();
+  auto samples = follow(sc, [](double) { return 0.0; });
+  samples.resize(150);  // 0.745 s of data
+  EXPECT_EQ(compute_metrics(sc, samples).settled_samples, 0);
 }
 
 TEST(Metrics, PushRecoveryTimeMeasured) {
