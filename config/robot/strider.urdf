@@ -15,6 +15,10 @@
       <origin xyz="0.0000 0.0000 0.0400"/>
       <geometry><box size="0.3500 0.4000 0.2000"/></geometry>
     </visual>
+    <collision name="base_box">
+      <origin xyz="0 0 0.0400"/>
+      <geometry><box size="0.3500 0.4000 0.2000"/></geometry>
+    </collision>
   </link>
   <link name="l_hip_yaw_link">
     <inertial>

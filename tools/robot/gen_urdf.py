@@ -111,6 +111,10 @@ def main():
     print('  <mujoco>\n    <compiler discardvisual="true" fusestatic="false" balanceinertia="false" angle="radian"/>\n  </mujoco>')
     print('  <link name="base">\n' + inertial(M_BASE, base_com, box(M_BASE, bx, by, bz)).rstrip('\n'))
     print(visual_box((0, 0, base_com[2]), (bx, by, bz)).rstrip('\n'))
+    # The base body collides with the floor (a fallen robot lies on it); only
+    # the feet's toe/heel spheres touch the ground while walking.
+    print(f'    <collision name="base_box">\n      <origin xyz="0 0 {base_com[2]:.4f}"/>\n'
+          f'      <geometry><box size="{bx:.4f} {by:.4f} {bz:.4f}"/></geometry>\n    </collision>')
     print('  </link>')
     print(leg('l') + leg('r') + '</robot>')
 
