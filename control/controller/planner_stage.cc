@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "control/gait/foot_placement.h"
+#include "control/controller/model_state.h"
 #include "control/model/algorithms.h"
 
 namespace strider::controller {
@@ -31,15 +32,7 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
   const double dt = s.mpc.dt_s;
 
   // Whole-robot CoM and its velocity at the estimate (the SRB's p and v).
-  q_.head<3>() = b.p_WB;
-  q_[3] = b.quat_WB.w();
-  q_[4] = b.quat_WB.x();
-  q_[5] = b.quat_WB.y();
-  q_[6] = b.quat_WB.z();
-  q_.tail(kNumJoints) = est.q_rad;
-  u_.head<3>() = b.w_WB_W;
-  u_.segment<3>(3) = b.v_WB_W;
-  u_.tail(kNumJoints) = est.qd_rad_s;
+  model_state_from_estimate(est, q_, u_);
   model::forward_kinematics(model_, data_, q_, u_);
   model::center_of_mass(model_, data_);
   const Eigen::Vector3d p_com = data_.p_WCoM;

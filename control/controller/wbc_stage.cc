@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "control/controller/estimation_stage.h"
+#include "control/controller/model_state.h"
 #include "control/model/algorithms.h"
 
 namespace strider::controller {
@@ -87,16 +88,7 @@ const TorqueCommand& WbcStage::update(const EstimatedState& est, const MpcPlan& 
   in_.base = plan.base;
 
   // Whole-body model at the estimate.
-  const estimation::BaseState& b = est.base;
-  q_.head<3>() = b.p_WB;
-  q_[3] = b.quat_WB.w();
-  q_[4] = b.quat_WB.x();
-  q_[5] = b.quat_WB.y();
-  q_[6] = b.quat_WB.z();
-  q_.tail(kNumJoints) = est.q_rad;
-  u_.head<3>() = b.w_WB_W;
-  u_.segment<3>(3) = b.v_WB_W;
-  u_.tail(kNumJoints) = est.qd_rad_s;
+  model_state_from_estimate(est, q_, u_);
   model::compute_all(model_, data_, q_, u_);
 
   out_.t_s = est.t_s;
