@@ -44,7 +44,7 @@ mpc:
   # true: input cost ||u - u_weight||_R about the stance weight share; false: ||u||_R as in eq. 13a
   r_about_weight_share: true
   # friction coefficient (eq. 14b-c), section 6: 0.6
-  mu: 0.45
+  mu: 0.42
   # N, normal force lower bound (eq. 14a)
   fz_min_N: 0
   # N, normal force upper bound (eq. 14a), section 6: 600
@@ -106,7 +106,7 @@ thoc:
   # 1/s, swing foot [x, y, z, yaw] damping (eq. 26); section 6: 0.5 diag(1, 1, 1, 7), stiffer here
   kd_swing: [60, 60, 60, 30]
   # friction coefficient of the contact limits (eq. 31d, as eq. 14)
-  mu: 0.45
+  mu: 0.42
   # N, normal force lower bound on f_mpc + delta_f (eq. 31d)
   fz_min_N: 0
   # N, normal force upper bound on f_mpc + delta_f (eq. 31d)

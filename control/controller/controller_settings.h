@@ -35,10 +35,11 @@ struct ControllerSettings {
   ControllerSettings() {
     estimator.base.ground_height_m = sole_height_m;  // stance anchor: ankle over the sole
     foot_placement.k_raibert_s = 0.1;               // docs/controller.md: tuned in SIL (LIP-stable range)
-    // Friction margin: plan on mu = 0.45 against the ground's 0.6, so the stance
-    // foot's lateral force (which steers roll) does not ride the slip limit.
-    mpc.mu = 0.45;
-    thoc.mu = 0.45;
+    // Friction pyramid inscribed in the ground's cone (mu = 0.6): |f_x|, |f_y| <=
+    // mu_plan f_z with mu_plan = 0.6 / sqrt(2) = 0.42, so even a corner of the
+    // pyramid (both components at the limit, seen in SIL) stays inside the cone.
+    mpc.mu = 0.42;
+    thoc.mu = 0.42;
   }
 
   LowerLayer lower_layer = LowerLayer::kThoc;
