@@ -23,6 +23,7 @@ void usage(std::FILE* f) {
                "  --clock lockstep|realtime  lockstep: as fast as possible, deterministic (default)\n"
                "  --robot FILE          robot YAML (default: config/robot/strider.yaml under the source tree)\n"
                "  --controller FILE     controller settings YAML (default: config/controller/default.yaml)\n"
+               "  --log-rate HZ         log.csv rows per second, 1..1000 (default 100)\n"
                "  --no-plots            skip the PNG plots\n"
                "Writes DIR/report.json (metrics from the plant's ground truth), DIR/log.csv and plots.\n"
                "Exit status: 0 when the run completed and the report was written, whatever the robot did;\n"
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
   std::string robot = std::string(STRIDER_SOURCE_DIR) + "/config/robot/strider.yaml";
   std::string controller = std::string(STRIDER_SOURCE_DIR) + "/config/controller/default.yaml";
   bool plots = true;
+  double log_rate_Hz = 100.0;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](const char* name) -> std::string {
@@ -61,6 +63,15 @@ int main(int argc, char** argv) {
     else if (a == "--robot") robot = value("--robot");
     else if (a == "--controller") controller = value("--controller");
     else if (a == "--no-plots") plots = false;
+    else if (a == "--log-rate") {
+      const std::string v = value("--log-rate");
+      char* end = nullptr;
+      log_rate_Hz = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(log_rate_Hz >= 1.0 && log_rate_Hz <= 1000.0)) {
+        std::fprintf(stderr, "strider-scenario: --log-rate must be a number of Hz in [1, 1000], got '%s'\n", v.c_str());
+        return 2;
+      }
+    }
     else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "strider-scenario: unknown option '%s'\n", a.c_str());
       return 2;
@@ -106,6 +117,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   opt.realtime = clock == "realtime";
+  opt.log_rate_Hz = log_rate_Hz;
   opt.progress = [&](double t, double d) {
     std::fprintf(stderr, "\r%s: t = %5.1f / %.1f s", sc.name.c_str(), t, d);
     std::fflush(stderr);

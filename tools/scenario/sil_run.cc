@@ -98,7 +98,9 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
   SilResult res;
   std::vector<TruthSample> samples;
   const long n_ticks = std::lround(sc.duration_s / cs.servo_period_s);
-  const int log_every = std::max(1, static_cast<int>(std::lround(0.01 / cs.servo_period_s)));
+  if (!(opt.log_rate_Hz >= 1.0 && opt.log_rate_Hz <= 1.0 / cs.servo_period_s))
+    throw std::runtime_error("log rate must be between 1 Hz and the servo rate, got " + std::to_string(opt.log_rate_Hz));
+  const int log_every = std::max(1, static_cast<int>(std::lround(1.0 / (opt.log_rate_Hz * cs.servo_period_s))));
   samples.reserve(static_cast<std::size_t>(n_ticks / log_every + 2));
   res.log.reserve(samples.capacity());
   plant::ActuatorCommands pc;

@@ -52,6 +52,7 @@ struct SilOptions {
   std::string robot_yaml;                      ///< config/robot/strider.yaml
   controller::ControllerSettings controller;   ///< lower_layer set from the scenario
   bool realtime = false;                       ///< pace the loop to the wall clock (else lockstep, as fast as possible)
+  double log_rate_Hz = 100.0;                  ///< log.csv row rate, 1..1000 Hz (servo rate at most)
   std::function<void(double t_s, double duration_s)> progress;  ///< called about once per simulated second
 };
 
