@@ -45,7 +45,10 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
   u_.setZero();
   u_.head<3>() = b.w_WB_W;
   u_.tail(kNumJoints) = s.qd_rad_s;
-  model::compute_all(model_, data_, q_, u_);
+  // Only kinematics and h are used here (Jacobians, p_BF, the leg's bias torques):
+  // the mass matrix and CoM of compute_all are not needed at the servo rate.
+  model::forward_kinematics(model_, data_, q_, u_);
+  model::nonlinear_effects(model_, data_);
 
   const Eigen::Matrix3d R_BW = b.R_WB.transpose();
   for (int f = 0; f < kNumFeet; ++f) {
