@@ -274,9 +274,10 @@ const ThocOutput& Thoc::update(const model::Data& data, const ThocInput& in) {
     else out.yaw_residual = res.residual_norm[i];
   }
   out.failed_level = res.failed_level >= 0 ? paper_level[res.failed_level] + 1 : -1;  // 5 = base yaw
-  // Paper levels 5-6 only choose among solutions the tasks above allow; when
-  // one of them fails (e.g. an empty null space judged infeasible by round-off)
-  // the solution of levels 1-4 is still dynamically consistent and feasible.
+  // The last two levels (paper 5-6, minimum torque and relaxation) only choose
+  // among solutions the tasks above allow; when one of them fails (e.g. an empty
+  // null space judged infeasible by round-off) the solution of the levels above
+  // (paper 1-4 and the base yaw row) is still dynamically consistent and feasible.
   const int essential_levels = L - 2;
   out.degraded = res.status != qp::QpStatus::kSolved && res.levels_solved >= essential_levels;
   if (res.status != qp::QpStatus::kSolved && !out.degraded) {

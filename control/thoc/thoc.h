@@ -68,7 +68,7 @@ struct ThocOutput {
   std::array<Eigen::Vector4d, kNumFeet> task_error_swing{};  ///< swing [x, y, z, yaw] error
   Eigen::Vector4d task_error_base = Eigen::Vector4d::Zero(); ///< [roll, pitch, yaw, height] error
   int failed_level = -1;                  ///< solver level (1-4 paper, 5 yaw, 6-7 paper 5-6) that failed, -1 if none
-  bool degraded = false;                  ///< level 5 or 6 failed; torques from levels 1-4 (status still kOk)
+  bool degraded = false;                  ///< paper level 5 or 6 failed; torques from the levels above (status still kOk)
   int iterations = 0;
   double solve_time_us = 0.0;
 };
