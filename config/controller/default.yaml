@@ -90,6 +90,15 @@ swing:
   replan_freeze_phase: 0.9
   # m/s, downward foot speed past the nominal swing end (late touchdown)
   late_extension_speed_mps: 0.3
+  # m/s, largest downward foot speed at touchdown (lowers p2 of eq. 18); 0: the paper's p2
+  touchdown_speed_mps: 0.4
+
+# Estimator trust in a stance foot being at rest, from the gait timing (docs/estimation.md).
+stance_trust:
+  # s, trust in a stance foot rises 0 -> 1 over this time after touchdown (impact, settling)
+  ramp_in_s: 0.05
+  # s, and falls 1 -> 0 over this time before the nominal lift-off (unloading, toe roll)
+  ramp_out_s: 0.05
 
 # Task-hierarchical whole-body QP (THOC), section 5.3 (eq. 19-32), gains section 6 / docs/thoc.md.
 thoc:
@@ -178,6 +187,10 @@ estimator:
     ground_height_m: 0.06
     # stance probability from which a foot is in stance
     stance_threshold: 0.5
+    # chi-square (3 dof) bound on a stance foot's velocity innovation: above, the foot slips this tick; <= 0: off
+    velocity_gate_chi2: 16.3
+    # ticks a stance foot is gated in a row, with no other foot passing, before it is accepted
+    max_gated_ticks: 50
     # estimate the accelerometer bias (false: 0)
     estimate_accel_bias: true
     # m, initial std of p_WB and of the feet

@@ -27,7 +27,8 @@ void CascadeController::reset(const SensorFrame& s, double height_m) {
 const ActuatorCommand& CascadeController::tick(const SensorFrame& s, const MotionCommand& cmd,
                                                const estimation::BaseState* base_override) {
   const double dt = settings_.servo_period_s;
-  const EstimatedState& est = estimation_.update(s, dt, wbc_.command().stance, base_override);
+  const EstimatedState& est =
+      estimation_.update(s, dt, gait::stance_trust(wbc_.gait(), settings_.stance_trust), base_override);
   // Stand still until the estimator has settled after reset.
   MotionCommand c = cmd;
   if (tick_ * dt < settings_.walk_start_s && c.mode == Mode::kWalk) c.mode = Mode::kStand;

@@ -7,6 +7,7 @@
 #include "control/estimation/state_estimator.h"
 #include "control/gait/foot_placement.h"
 #include "control/gait/gait_settings.h"
+#include "control/gait/stance_trust.h"
 #include "control/gait/swing_trajectory.h"
 #include "control/mpc/mpc_settings.h"
 #include "control/thoc/thoc_settings.h"
@@ -35,6 +36,9 @@ struct ControllerSettings {
   ControllerSettings() {
     estimator.base.ground_height_m = sole_height_m;  // stance anchor: ankle over the sole
     foot_placement.k_raibert_s = 0.1;               // docs/controller.md: tuned in SIL (LIP-stable range)
+    // The paper's p2 lands the foot at ~1.9 m/s; with the hydraulic legs that bounced the foot for
+    // ~50 ms after every touchdown (2-3 kN impacts). Fast lift, slow landing (docs/controller.md).
+    swing.touchdown_speed_mps = 0.4;
     // Friction pyramid inscribed in the ground's cone (mu = 0.6): |f_x|, |f_y| <=
     // mu_plan f_z with mu_plan = 0.6 / sqrt(2) = 0.42, so even a corner of the
     // pyramid (both components at the limit, seen in SIL) stays inside the cone.
@@ -56,6 +60,7 @@ struct ControllerSettings {
   gait::GaitSettings gait;
   gait::FootPlacementSettings foot_placement;
   gait::SwingSettings swing;
+  gait::StanceTrustSettings stance_trust;  ///< gait timing -> estimator stance weight
   thoc::ThocSettings thoc;
   LmpcSettings lmpc;
   AnkleMotorSettings ankle;

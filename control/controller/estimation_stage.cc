@@ -68,13 +68,13 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
     feet[f].stance_probability = c.probability;
   }
   // The quasi-static force estimate also sees a swinging leg's inertia, so the
-  // filter takes stance from the gait's contact state (itself driven by the
-  // force estimate, with hysteresis and a kinematic touchdown gate), and a foot
-  // clearly above the other one is never in stance.
+  // filter takes stance from the gait (contact state driven by the force estimate,
+  // with hysteresis and a kinematic touchdown gate, weighted by the stance timing:
+  // gait/stance_trust.h), and a foot clearly above the other one is never in stance.
   const double z0 = (b.R_WB * feet[0].p_BF_B).z(), z1 = (b.R_WB * feet[1].p_BF_B).z();
   for (int f = 0; f < kNumFeet; ++f) {
     const double above = f == 0 ? z0 - z1 : z1 - z0;
-    feet[f].stance_probability = (stance_[f] && above <= touchdown_clearance_m_) ? 1.0 : 0.0;
+    feet[f].stance_probability = above <= touchdown_clearance_m_ ? stance_trust_[f] : 0.0;
   }
 }
 
@@ -83,7 +83,7 @@ void EstimationStage::reset(const SensorFrame& s, double base_height_m) {
   estimation::ImuSample imu = s.imu;
   estimator_.update(imu, feet, 1e-3);  // initialises the orientation from the IMU
   for (auto& c : contact_) c.reset();
-  update(s, 1e-3, {true, true});
+  update(s, 1e-3, {1.0, 1.0});
   kinematics(s, feet, 1e-3);
   for (auto& f : feet) f.stance_probability = 1.0;
   estimator_.reset_base(Eigen::Vector3d(0.0, 0.0, base_height_m), Eigen::Vector3d::Zero(), feet);
@@ -91,9 +91,9 @@ void EstimationStage::reset(const SensorFrame& s, double base_height_m) {
 }
 
 const EstimatedState& EstimationStage::update(const SensorFrame& s, double dt_s,
-                                              const std::array<bool, kNumFeet>& stance,
+                                              const std::array<double, kNumFeet>& stance_trust,
                                               const estimation::BaseState* base_override) {
-  stance_ = stance;
+  stance_trust_ = stance_trust;
   state_.t_s = s.t_s;
   state_.q_rad = s.q_rad;
   state_.qd_rad_s = s.qd_rad_s;

@@ -29,10 +29,10 @@ class EstimationStage {
   void reset(const SensorFrame& s, double base_height_m);
 
   /// One servo tick of dt_s. Real-time safe; writes and returns state().
-  /// `stance`: the gait's latest contact state (from the THOC stage), used as the
-  /// filter's stance flags. `base_override` (debugging in simulation only, never on
+  /// `stance_trust`: per foot, how far the filter may take it to be at rest, in [0, 1]
+  /// (gait::stance_trust of the THOC stage's gait; 0 in swing). `base_override` (debugging in simulation only, never on
   /// the robot): use this base state instead of the filter's; the filter still runs.
-  const EstimatedState& update(const SensorFrame& s, double dt_s, const std::array<bool, kNumFeet>& stance,
+  const EstimatedState& update(const SensorFrame& s, double dt_s, const std::array<double, kNumFeet>& stance_trust,
                                const estimation::BaseState* base_override = nullptr);
 
   const EstimatedState& state() const { return state_; }
@@ -47,7 +47,7 @@ class EstimationStage {
   estimation::StateEstimator estimator_;
   std::array<estimation::ContactForceEstimator, kNumFeet> contact_;
   double touchdown_clearance_m_;
-  std::array<bool, kNumFeet> stance_{true, true};
+  std::array<double, kNumFeet> stance_trust_{1.0, 1.0};
   std::array<int, kNumFeet> frame_{};
   Eigen::VectorXd q_, u_;
   Eigen::MatrixXd Jc_;

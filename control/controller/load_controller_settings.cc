@@ -89,6 +89,7 @@ const std::map<std::string, std::string> kGroupDocs = {
     {"gait", "Gait scheduler: alternating single support (time-sharing control), section 6."},
     {"foot_placement", "Raibert foot placement, eq. 17."},
     {"swing", "Bezier swing trajectory, eq. 18."},
+    {"stance_trust", "Estimator trust in a stance foot being at rest, from the gait timing (docs/estimation.md)."},
     {"thoc", "Task-hierarchical whole-body QP (THOC), section 5.3 (eq. 19-32), gains section 6 / docs/thoc.md."},
     {"lmpc", "LMPC baseline lower layer (lower_layer: lmpc): stance tau = -J' f_mpc + h, swing task-space PD."},
     {"ankle", "Passive-ankle foot-pitch motor: keeps the strip foot level in swing, limp in stance."},
@@ -104,6 +105,7 @@ std::vector<Binding> bind(ControllerSettings& s) {
   auto& g = s.gait;
   auto& fp = s.foot_placement;
   auto& sw = s.swing;
+  auto& st = s.stance_trust;
   auto& t = s.thoc;
   auto& l = s.lmpc;
   auto& a = s.ankle;
@@ -172,6 +174,13 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "swing phase from which foothold replanning is ignored"),
       field("swing.late_extension_speed_mps", sw.late_extension_speed_mps, kNonNegative,
             "m/s, downward foot speed past the nominal swing end (late touchdown)"),
+      field("swing.touchdown_speed_mps", sw.touchdown_speed_mps, kNonNegative,
+            "m/s, largest downward foot speed at touchdown (lowers p2 of eq. 18); 0: the paper's p2"),
+
+      field("stance_trust.ramp_in_s", st.ramp_in_s, kNonNegative,
+            "s, trust in a stance foot rises 0 -> 1 over this time after touchdown (impact, settling)"),
+      field("stance_trust.ramp_out_s", st.ramp_out_s, kNonNegative,
+            "s, and falls 1 -> 0 over this time before the nominal lift-off (unloading, toe roll)"),
 
       field("thoc.kp_posture", t.kp_posture, kNonNegative,
             "1/s^2, base roll/pitch/yaw stiffness (eq. 24), section 6: 20 diag(3, 3, 1)"),
@@ -234,6 +243,10 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "m, height the stance anchor pulls feet to (ankle over the sole: sole_height_m)"),
       field("estimator.base.stance_threshold", b.stance_threshold, open_closed(0.0, 1.0),
             "stance probability from which a foot is in stance"),
+      field("estimator.base.velocity_gate_chi2", b.velocity_gate_chi2, kAny,
+            "chi-square (3 dof) bound on a stance foot's velocity innovation: above, the foot slips this tick; <= 0: off"),
+      field("estimator.base.max_gated_ticks", b.max_gated_ticks, closed(1, 1e6),
+            "ticks a stance foot is gated in a row, with no other foot passing, before it is accepted"),
       field("estimator.base.estimate_accel_bias", b.estimate_accel_bias, "estimate the accelerometer bias (false: 0)"),
       field("estimator.base.initial_position_sigma_m", b.initial_position_sigma_m, kPositive,
             "m, initial std of p_WB and of the feet"),
@@ -412,6 +425,7 @@ void validate_all(const std::string& source, const ControllerSettings& s) {
   validated(source, "mpc", [&] { mpc::validate(s.mpc); });
   validated(source, "gait", [&] { gait::validate(s.gait); });
   validated(source, "swing", [&] { gait::SwingTrajectory check(s.swing); });  // its constructor validates
+  validated(source, "stance_trust", [&] { gait::validate(s.stance_trust); });
   validated(source, "thoc", [&] { thoc::validate(s.thoc); });
   validated(source, "estimator.orientation", [&] { estimation::validate(s.estimator.orientation); });
   validated(source, "estimator.base", [&] { estimation::validate(s.estimator.base); });

@@ -40,6 +40,8 @@ void validate(const BaseKalmanFilterSettings& s) {
   require(finite_pos(s.max_specific_force_mps2), "max_specific_force_mps2", "a finite number > 0");
   require(finite_pos(s.max_foot_distance_m), "max_foot_distance_m", "a finite number > 0");
   require(finite_pos(s.max_foot_speed_mps), "max_foot_speed_mps", "a finite number > 0");
+  require(std::isfinite(s.velocity_gate_chi2), "velocity_gate_chi2", "a finite number (<= 0 disables)");
+  require(s.max_gated_ticks >= 1, "max_gated_ticks", "an integer >= 1");
   require(s.max_consecutive_bad_inputs >= 1, "max_consecutive_bad_inputs", "an integer >= 1");
   require(s.gravity_W.allFinite(), "gravity_W", "three finite numbers");
 }
@@ -72,6 +74,8 @@ void BaseKalmanFilter::reset(const Eigen::Vector3d& p_WB, const Eigen::Vector3d&
   P_ = initial_covariance();
   x_good_ = x_;
   consecutive_bad_ = 0;
+  gated_ticks_ = {};
+  for (int i = 0; i < kNumFeet; ++i) at_rest_[i] = feet[i].stance_probability >= settings_.stance_threshold;
   initialized_ = true;
 }
 
@@ -122,11 +126,12 @@ EstimatorStatus BaseKalmanFilter::update(const Eigen::Matrix3d& R_WB, const Eige
     return EstimatorStatus::kInitialized;
   }
 
-  // 2. Predict with the IMU, 3. correct with the legs.
-  predict(R_WB, f_B_mps2, feet, dt_s);
+  // 2. Which stance feet are at rest (slip gate), 3. predict with the IMU, 4. correct with the legs.
+  classify_feet(R_WB, w_WB_B, f_B_mps2, feet, dt_s);
+  predict(R_WB, f_B_mps2, dt_s);
   correct(R_WB, w_WB_B, feet);
 
-  // 4. Numerical guard: restore the last finite state with the initial covariance.
+  // 5. Numerical guard: restore the last finite state with the initial covariance.
   if (!x_.allFinite() || !P_.allFinite()) {
     x_ = x_good_;
     P_ = initial_covariance();
@@ -137,8 +142,50 @@ EstimatorStatus BaseKalmanFilter::update(const Eigen::Matrix3d& R_WB, const Eige
   return EstimatorStatus::kOk;
 }
 
-void BaseKalmanFilter::predict(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& f_B, const FeetKinematics& feet,
-                               double dt) {
+Eigen::Vector3d BaseKalmanFilter::kinematic_velocity(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_WB_B,
+                                                    const FootKinematics& f) const {
+  // Foot at rest: v_WB_W = -R_WB (w_WB_B x p_BF_B + v_BF_B).
+  return -R_WB * (w_WB_B.cross(f.p_BF_B) + f.v_BF_B);
+}
+
+void BaseKalmanFilter::classify_feet(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_WB_B,
+                                     const Eigen::Vector3d& f_B, const FeetKinematics& feet, double dt) {
+  // Innovation of the foot-at-rest velocity against the IMU-predicted velocity, with its
+  // covariance S = P_vv + Q_vv + R_v (the velocity row's H is the identity on v).
+  const Eigen::Vector3d a_W = R_WB * (f_B - x_.segment<3>(kBias)) + settings_.gravity_W;
+  const Eigen::Vector3d v_pred = x_.segment<3>(kV) + a_W * dt;
+  const double qa = settings_.accel_noise_mps2_rtHz * settings_.accel_noise_mps2_rtHz;
+  const double rv = settings_.kin_velocity_sigma_mps * settings_.kin_velocity_sigma_mps;
+  std::array<bool, kNumFeet> fails{};
+  bool any_pass = false;
+  for (int i = 0; i < kNumFeet; ++i) {
+    const FootKinematics& f = feet[i];
+    at_rest_[i] = f.stance_probability >= settings_.stance_threshold;
+    if (!at_rest_[i] || settings_.velocity_gate_chi2 <= 0.0) {
+      gated_ticks_[i] = 0;
+      continue;
+    }
+    const Eigen::Vector3d nu = kinematic_velocity(R_WB, w_WB_B, f) - v_pred;
+    Eigen::Matrix3d S = P_.block<3, 3>(kV, kV);
+    S.diagonal().array() += qa * dt + rv / f.stance_probability;
+    fails[i] = nu.dot(S.ldlt().solve(nu)) > settings_.velocity_gate_chi2;
+    any_pass = any_pass || !fails[i];
+  }
+  // A failing foot is rejected while another stance foot confirms the prior; when none does, for at
+  // most max_gated_ticks in a row: then the prior, not the feet, is taken to be wrong.
+  for (int i = 0; i < kNumFeet; ++i) {
+    if (!at_rest_[i] || settings_.velocity_gate_chi2 <= 0.0) continue;
+    if (!fails[i]) {
+      gated_ticks_[i] = 0;
+    } else if (any_pass || gated_ticks_[i] < settings_.max_gated_ticks) {
+      at_rest_[i] = false;
+      ++gated_ticks_[i];
+      ++gated_count_;
+    }
+  }
+}
+
+void BaseKalmanFilter::predict(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& f_B, double dt) {
   const double dt2 = dt * dt;
   // a_W = R_WB (f_B - b_a) + g_W, then constant-acceleration integration over dt.
   a_WB_W_ = R_WB * (f_B - x_.segment<3>(kBias)) + settings_.gravity_W;
@@ -159,8 +206,7 @@ void BaseKalmanFilter::predict(const Eigen::Matrix3d& R_WB, const Eigen::Vector3
   Q_.block<3, 3>(kV, kP).diagonal().setConstant(qa * dt2 / 2.0);
   Q_.block<3, 3>(kV, kV).diagonal().setConstant(qa * dt);
   for (int i = 0; i < kNumFeet; ++i) {
-    const bool stance = feet[i].stance_probability >= settings_.stance_threshold;
-    const double s = stance ? settings_.foot_stance_rw_mps_rtHz : settings_.foot_swing_rw_mps_rtHz;
+    const double s = at_rest_[i] ? settings_.foot_stance_rw_mps_rtHz : settings_.foot_swing_rw_mps_rtHz;
     Q_.block<3, 3>(foot_index(i), foot_index(i)).diagonal().setConstant(s * s * dt);
   }
   if (settings_.estimate_accel_bias) {
@@ -177,10 +223,7 @@ void BaseKalmanFilter::correct(const Eigen::Matrix3d& R_WB, const Eigen::Vector3
   // Count the rows: 3 per foot (kinematics), +3 +1 per stance foot (velocity, height anchor).
   const bool anchor = settings_.foot_height_sigma_m > 0.0;
   int m = 0;
-  for (const FootKinematics& f : feet) {
-    m += 3;
-    if (f.stance_probability >= settings_.stance_threshold) m += anchor ? 4 : 3;
-  }
+  for (int i = 0; i < kNumFeet; ++i) m += at_rest_[i] ? (anchor ? 7 : 6) : 3;
   H_.setZero(m, kDim);
   z_.resize(m);
   r_.resize(m);
@@ -198,10 +241,10 @@ void BaseKalmanFilter::correct(const Eigen::Matrix3d& R_WB, const Eigen::Vector3
     z_.segment<3>(row) = R_WB * f.p_BF_B;
     r_.segment<3>(row).setConstant(rp);
     row += 3;
-    if (f.stance_probability < settings_.stance_threshold) continue;
+    if (!at_rest_[i]) continue;
     // Stance foot at rest: v_WB_W = -R_WB (w_WB_B x p_BF_B + v_BF_B); weight by the stance probability.
     H_.block<3, 3>(row, kV) = Eigen::Matrix3d::Identity();
-    z_.segment<3>(row) = -R_WB * (w_WB_B.cross(f.p_BF_B) + f.v_BF_B);
+    z_.segment<3>(row) = kinematic_velocity(R_WB, w_WB_B, f);
     r_.segment<3>(row).setConstant(rv / f.stance_probability);
     row += 3;
     if (anchor) {

@@ -8,6 +8,9 @@
 //   measurements, every foot:    p_WF - p_WB = R_WB p_BF_B                 (leg kinematics)
 //                 stance feet:   v_WB_W = -R_WB (w_WB_B x p_BF_B + v_BF_B) (foot at rest)
 //                                p_WF.z = ground_height_m                  (soft height anchor)
+//   slip gate: a stance foot whose velocity innovation fails a chi-square test against the
+//               IMU prediction is taken as moving for that tick (no velocity row, no anchor,
+//               swing random walk): a slipping or rocking foot does not drag the base along.
 // R_WB and w_WB_B come from the OrientationFilter, so the model is linear in x
 // (time-varying F through R_WB). Covariance update in Joseph form.
 // Lifecycle: construct (validates settings, may throw), update() at 1 kHz: real
@@ -18,6 +21,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 
 namespace strider::estimation {
@@ -33,6 +37,10 @@ struct BaseKalmanFilterSettings {
   double foot_height_sigma_m = 0.02;        ///< soft ground-height anchor of stance feet, per sample, m; <= 0: off
   double ground_height_m = 0.0;             ///< height of the ground plane the anchor pulls stance feet to, m
   double stance_threshold = 0.5;            ///< stance_probability at or above which a foot is in stance
+  double velocity_gate_chi2 = 16.3;         ///< chi-square (3 dof) bound on a stance foot's velocity innovation
+                                            ///< (16.3: 0.1 % false alarms); above: slipping this tick; <= 0: off
+  int max_gated_ticks = 50;                 ///< when no stance foot passes the gate, a foot gated this many ticks
+                                            ///< in a row is accepted (the prior is then the suspect), >= 1
   bool estimate_accel_bias = true;          ///< false: b_a stays 0 (its covariance is 0)
   double initial_position_sigma_m = 0.01;   ///< initial std of p_WB and of the feet, m
   double initial_velocity_sigma_mps = 0.5;  ///< initial std of v_WB_W, m/s
@@ -82,6 +90,10 @@ class BaseKalmanFilter {
   /// Linear acceleration of the base used in the last prediction, a_W = R (f - b) + g, m/s^2.
   const Eigen::Vector3d& a_WB_W() const { return a_WB_W_; }
   int last_measurement_count() const { return last_meas_count_; }
+  /// Foot taken as at rest in the last update (in stance and through the slip gate).
+  bool foot_at_rest(int foot) const { return at_rest_[foot]; }
+  /// Stance-foot ticks rejected by the slip gate since construction.
+  std::uint64_t gated_count() const { return gated_count_; }
   std::uint64_t bad_input_count() const { return bad_input_count_; }
   std::uint64_t reset_count() const { return reset_count_; }
   const BaseKalmanFilterSettings& settings() const { return settings_; }
@@ -95,7 +107,11 @@ class BaseKalmanFilter {
   bool input_ok(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_WB_B, const Eigen::Vector3d& f_B,
                 const FeetKinematics& feet, double dt_s) const;
   void initialize_from_feet(const Eigen::Matrix3d& R_WB, const FeetKinematics& feet);
-  void predict(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& f_B, const FeetKinematics& feet, double dt_s);
+  void classify_feet(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_WB_B, const Eigen::Vector3d& f_B,
+                     const FeetKinematics& feet, double dt_s);
+  Eigen::Vector3d kinematic_velocity(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_WB_B,
+                                     const FootKinematics& f) const;
+  void predict(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& f_B, double dt_s);
   void correct(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_WB_B, const FeetKinematics& feet);
   StateMatrix initial_covariance() const;
 
@@ -107,6 +123,9 @@ class BaseKalmanFilter {
   Eigen::Vector3d a_WB_W_ = Eigen::Vector3d::Zero();
   int consecutive_bad_ = 0;
   int last_meas_count_ = 0;
+  std::array<bool, kNumFeet> at_rest_{};
+  std::array<int, kNumFeet> gated_ticks_{};
+  std::uint64_t gated_count_ = 0;
   std::uint64_t bad_input_count_ = 0;
   std::uint64_t reset_count_ = 0;
 

@@ -1,6 +1,7 @@
 #include "control/gait/gait_scheduler.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -38,6 +39,7 @@ double GaitScheduler::double_support_duration_s() const {
 void GaitScheduler::lift_off(int leg) {
   LegState& l = state_.legs[leg];
   l.phase = LegPhase::kSwing;
+  l.stance_from_reset = false;
   l.time_in_phase_s = 0.0;
   l.swing_phase = 0.0;
   l.late_s = 0.0;
@@ -95,6 +97,17 @@ const GaitState& GaitScheduler::update(double dt_s, const std::array<double, kNu
     lift_off(state_.next_swing_leg);
   }
   return state_;
+}
+
+double GaitScheduler::time_to_liftoff_s(int leg) const {
+  if (state_.legs[leg].phase == LegPhase::kSwing) return 0.0;
+  if (state_.mode != GaitMode::kWalk) return std::numeric_limits<double>::infinity();
+  const double T_ds = double_support_duration_s();
+  if (state_.swing_leg >= 0)  // the other leg swings: its touchdown, then double support
+    return std::max(settings_.swing_duration_s - state_.legs[state_.swing_leg].time_in_phase_s, 0.0) + T_ds;
+  const double ds_left = std::max(T_ds - state_.double_support_s, 0.0);
+  if (state_.next_swing_leg == leg) return ds_left;
+  return ds_left + settings_.swing_duration_s + T_ds;  // after the other leg's whole swing
 }
 
 void GaitScheduler::predict_contacts(double dt_s, int n_steps, ContactSchedule& out) const {

@@ -37,6 +37,7 @@ struct LegState {
   double swing_phase = 0.0;      ///< m = time / T_swing clamped to [0, 1] (eq. 18); 0 in stance
   double late_s = 0.0;           ///< time past the nominal swing end (extension), 0 otherwise
   bool contact = true;           ///< hysteresis-filtered contact detection from f_z estimate
+  bool stance_from_reset = true; ///< in the stance it had at reset (no swing since): settled on the ground
 };
 
 struct GaitState {
@@ -70,6 +71,9 @@ class GaitScheduler {
   const GaitSettings& settings() const { return settings_; }
   /// Double-support duration after each touchdown (s): (stance - swing) / 2.
   double double_support_duration_s() const;
+  /// Nominal time until `leg` lifts off (s) on the current timing: 0 for a leg in swing,
+  /// +infinity when standing. A late swing of the other leg counts as ending now. Real-time safe.
+  double time_to_liftoff_s(int leg) const;
 
  private:
   void lift_off(int leg);

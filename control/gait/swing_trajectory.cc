@@ -12,6 +12,8 @@ SwingTrajectory::SwingTrajectory(const SwingSettings& settings) : settings_(sett
     throw std::invalid_argument("SwingSettings.replan_freeze_phase: expected in [0, 1)");
   if (!(settings_.late_extension_speed_mps >= 0.0))
     throw std::invalid_argument("SwingSettings.late_extension_speed_mps: expected >= 0 m/s");
+  if (!(settings_.touchdown_speed_mps >= 0.0))
+    throw std::invalid_argument("SwingSettings.touchdown_speed_mps: expected >= 0 m/s (0: the paper's p2)");
 }
 
 void SwingTrajectory::set_control_points(const Eigen::Vector3d& p_d_W) {
@@ -19,7 +21,10 @@ void SwingTrajectory::set_control_points(const Eigen::Vector3d& p_d_W) {
   pd_ = p_d_W;
   const double z_top = p0_.z() + settings_.step_height_m;
   p1_ << 0.5 * (p0_.x() + pd_.x()), 0.5 * (p0_.y() + pd_.y()), z_top;
-  p2_ << pd_.x(), pd_.y(), z_top;
+  double z2 = z_top;
+  if (settings_.touchdown_speed_mps > 0.0)  // landing slope 3 (p_d_z - p2_z) / T >= -v
+    z2 = std::min(z_top, pd_.z() + settings_.touchdown_speed_mps * duration_s_ / 3.0);
+  p2_ << pd_.x(), pd_.y(), z2;
 }
 
 void SwingTrajectory::start(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& p_d_W, double duration_s) {

@@ -1,7 +1,8 @@
 #pragma once
 // Third-order Bezier swing-foot trajectory (paper eq. 18) in world W:
 //   x(m) = (1-m)^3 p0 + 3m(1-m)^2 p1 + 3m^2(1-m) p2 + m^3 p_d,   m = t / T_swing in [0, 1]
-//   p1 = [mid(p0, p_d)_xy, p0_z + H],  p2 = [p_d_xy, p0_z + H].
+//   p1 = [mid(p0, p_d)_xy, p0_z + H],  p2 = [p_d_xy, p0_z + H]
+//   (p2_z optionally lowered to bound the touchdown speed: SwingSettings::touchdown_speed_mps).
 // Velocity and acceleration by the chain rule (d/dt = 1/T d/dm). With p_d_z = p0_z the apex
 // is p0_z + 0.75 H at m = 1/2. Replanning p_d during swing keeps position and velocity
 // continuous (C1) at the replanning phase: see replan(). Past m = 1 (late touchdown) the
@@ -14,6 +15,10 @@ struct SwingSettings {
   double step_height_m = 0.15;          ///< H (m), section 6
   double replan_freeze_phase = 0.9;     ///< replan() is ignored from this phase on, in [0, 1)
   double late_extension_speed_mps = 0.3;///< downward speed past the nominal end (m/s), >= 0
+  /// Largest downward foot speed at touchdown (m/s), >= 0; 0: the paper's p2 (p2_z = p0_z + H,
+  /// which lands at 3 (H + depth) / T_sw, about 1.9 m/s). Otherwise p2_z is lowered to at most
+  /// p_d_z + v T_sw / 3 (the end slope of eq. 18 is 3 (p_d - p2) / T_sw): fast lift, slow landing.
+  double touchdown_speed_mps = 0.0;
 };
 
 /// Desired foot point in W: position (m), velocity (m/s), acceleration (m/s^2).

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 namespace strider::estimation::test {
 namespace {
@@ -86,23 +89,89 @@ TEST(BaseKalmanFilter, LearnsAccelerometerBias) {
   EXPECT_LT((st.accel_bias_final - noise.accel_bias_B).cwiseAbs().maxCoeff(), 0.05);
 }
 
+// One 1 kHz tick k of the estimator on the walk's sensors; the first tick also resets the base
+// to the truth plus v_start_offset. Returns the truth at that tick.
+Truth tick(StateEstimator& est, SensorSynth& sensors, const SyntheticWalk& walk, int k,
+           const Eigen::Vector3d& v_start_offset = Eigen::Vector3d::Zero()) {
+  const double t = k * 1e-3;
+  const Truth x = walk.truth(t);
+  const FeetKinematics feet = sensors.feet(x);
+  est.update(sensors.imu(x, t), feet, 1e-3);
+  if (k == 0) est.reset_base(x.p_WB, x.v_WB_W + v_start_offset, feet);
+  return x;
+}
+
 TEST(BaseKalmanFilter, SwingFeetFloatStanceFeetStay) {
   const SyntheticWalk walk;
   StateEstimator est;
   SensorSynth sensors(SensorNoise{}, 5);
   for (int k = 0; k <= 3000; ++k) {
-    const double t = k * 1e-3;
-    const Truth x = walk.truth(t);
-    const FeetKinematics feet = sensors.feet(x);
-    est.update(sensors.imu(x, t), feet, 1e-3);
-    if (k == 0) est.reset_base(x.p_WB, x.v_WB_W, feet);
-    if (t < 0.5) continue;
+    const Truth x = tick(est, sensors, walk, k);
+    if (k < 500) continue;
     for (int i = 0; i < kNumFeet; ++i) {
       // Swing feet follow the kinematics (foot within ~1 cm of the truth even at 3 m/s swing speed);
       // stance feet stay on their footholds. Both are bounded by the same centimetre budget.
-      EXPECT_LT((est.state().p_WF[i] - x.p_WF[i]).norm(), 0.03) << "t " << t << " foot " << i;
+      EXPECT_LT((est.state().p_WF[i] - x.p_WF[i]).norm(), 0.03) << "tick " << k << " foot " << i;
     }
   }
+}
+
+// Standing on both feet; from 1.0 s to 1.1 s foot 0 slides at 1 m/s in +x (a slip or a rocking
+// foot: its leg kinematics move although the base does not). Returns the largest base-velocity
+// error during and after the slip, and the filter's gated-tick count.
+std::pair<double, std::uint64_t> slip_run(double gate_chi2) {
+  WalkParams wp;
+  wp.walking = false;
+  const SyntheticWalk walk(wp);
+  StateEstimatorSettings s;
+  s.base.velocity_gate_chi2 = gate_chi2;
+  StateEstimator est(s);
+  SensorSynth sensors(SensorNoise{}, 7);
+  const Eigen::Vector3d v_slip_W(1.0, 0.0, 0.0);
+  double worst = 0.0;
+  for (int k = 0; k <= 2000; ++k) {
+    const double t = k * 1e-3;
+    const Truth x = walk.truth(t);
+    FeetKinematics feet = sensors.feet(x);
+    const double slip_s = std::clamp(t - 1.0, 0.0, 0.1);
+    if (t > 1.0 && t <= 1.1) feet[0].v_BF_B += x.R_WB.transpose() * v_slip_W;
+    feet[0].p_BF_B += x.R_WB.transpose() * (v_slip_W * slip_s);
+    est.update(sensors.imu(x, t), feet, 1e-3);
+    if (k == 0) est.reset_base(x.p_WB, x.v_WB_W, feet);
+    if (t >= 0.9) worst = std::max(worst, (est.state().v_WB_W - x.v_WB_W).norm());
+  }
+  return {worst, est.base_filter().gated_count()};
+}
+
+TEST(BaseKalmanFilter, SlippingStanceFootIsGatedOut) {
+  const auto [err_gated, n_gated] = slip_run(16.3);
+  const auto [err_open, n_open] = slip_run(0.0);
+  std::printf("slip 1 m/s for 0.1 s: v error max %.3f m/s gated (%llu ticks), %.3f m/s without the gate\n",
+              err_gated, static_cast<unsigned long long>(n_gated), err_open);
+  // Without the gate the other stance foot and the IMU hold only part of it: the base follows the
+  // slipping foot by ~0.5 m/s. With it, the slip is rejected within a few ticks (innovation 1 m/s
+  // against S^0.5 ~ 0.05 m/s) and the error stays at the standing noise level.
+  EXPECT_GT(err_open, 0.2);
+  EXPECT_LT(err_gated, 0.08);
+  EXPECT_GE(n_gated, 90u);  // ~all 100 slipping ticks
+  EXPECT_EQ(n_open, 0u);
+}
+
+TEST(BaseKalmanFilter, GatedFootIsAcceptedAgainAfterTheLimit) {
+  // A filter confidently wrong (1 m/s off with a 1 cm/s initial sigma) while both feet are at rest:
+  // the gate rejects the feet for max_gated_ticks, then accepts them and the estimate converges.
+  WalkParams wp;
+  wp.walking = false;
+  const SyntheticWalk walk(wp);
+  StateEstimatorSettings s;
+  s.base.initial_velocity_sigma_mps = 0.01;
+  StateEstimator est(s);
+  SensorSynth sensors(SensorNoise{}, 3);
+  for (int k = 0; k <= 1500; ++k) tick(est, sensors, walk, k, Eigen::Vector3d(1.0, 0.0, 0.0));
+  const std::uint64_t gated = est.base_filter().gated_count();
+  EXPECT_GE(gated, 2u * 50u);  // both feet, max_gated_ticks each
+  EXPECT_LE(gated, 2u * 60u);
+  EXPECT_LT((est.state().v_WB_W - walk.truth(1.5).v_WB_W).norm(), 0.05);
 }
 
 TEST(BaseKalmanFilter, SettingsValidationNamesTheField) {

@@ -48,6 +48,35 @@ TEST(SwingTrajectory, DerivativesMatchFiniteDifferencesInTime) {
   }
 }
 
+TEST(SwingTrajectory, TouchdownSpeedBoundLowersOnlyP2) {
+  // The paper's p2 lands at 3 (p2_z - p_d_z) / T = 3 x 0.16 / 0.25 = 1.92 m/s (target 1 cm down).
+  const Eigen::Vector3d pd = kPd - Eigen::Vector3d(0.0, 0.0, 0.01);
+  const double T = 0.25;
+  SwingTrajectory paper;
+  paper.start(kP0, pd, T);
+  EXPECT_NEAR(paper.evaluate(1.0).v_W.z(), -3.0 * 0.16 / T, 1e-12);
+  SwingSettings s;
+  s.touchdown_speed_mps = 0.4;
+  SwingTrajectory soft(s);
+  soft.start(kP0, pd, T);
+  // Landing velocity: vertical -0.4 m/s (finite difference of the position too), horizontal 0.
+  const double h = 1e-6;
+  const double vz_fd = (soft.evaluate(1.0).p_W.z() - soft.evaluate(1.0 - h).p_W.z()) / (h * T);
+  EXPECT_NEAR(soft.evaluate(1.0).v_W.z(), -0.4, 1e-12);
+  EXPECT_NEAR(vz_fd, -0.4, 1e-5);
+  EXPECT_LT(soft.evaluate(1.0).v_W.head<2>().norm(), 1e-12);
+  EXPECT_LT((soft.evaluate(1.0).p_W - pd).norm(), 1e-15);
+  // p0, p1 as the paper; p2 keeps its x-y and is lowered to p_d_z + v T / 3.
+  EXPECT_LT((soft.p1() - paper.p1()).norm(), 1e-15);
+  EXPECT_LT((soft.p2().head<2>() - paper.p2().head<2>()).norm(), 1e-15);
+  EXPECT_NEAR(soft.p2().z(), pd.z() + 0.4 * T / 3.0, 1e-15);
+  // A bound above the paper's own landing speed changes nothing.
+  s.touchdown_speed_mps = 5.0;
+  SwingTrajectory loose(s);
+  loose.start(kP0, pd, T);
+  EXPECT_LT((loose.p2() - paper.p2()).norm(), 1e-15);
+}
+
 TEST(SwingTrajectory, ReplanKeepsPositionAndVelocityContinuousAndLandsOnTheNewTarget) {
   const double T = 0.25;
   SwingTrajectory sw;
