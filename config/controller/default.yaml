@@ -81,6 +81,10 @@ foot_placement:
   max_step_m: 0.4
   # m/s^2, g in the sqrt(z / g) term of eq. 17
   gravity_mps2: 9.81
+  # 1/s, gain on the integral of the velocity error added to eq. 17 (not in the paper); 0: off
+  k_integral: 0
+  # m, largest foothold offset of the integral term (anti wind-up)
+  max_integral_offset_m: 0.1
 
 # Bezier swing trajectory, eq. 18.
 swing:

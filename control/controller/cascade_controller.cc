@@ -28,7 +28,7 @@ const ActuatorCommand& CascadeController::tick(const SensorFrame& s, const Motio
                                                const estimation::BaseState* base_override) {
   const double dt = settings_.servo_period_s;
   const EstimatedState& est =
-      estimation_.update(s, dt, gait::stance_trust(wbc_.gait(), settings_.stance_trust), base_override);
+      estimation_.update(s, dt, gait::stance_ramp(wbc_.gait(), settings_.stance_trust), base_override);
   // Stand still until the estimator has settled after reset.
   MotionCommand c = cmd;
   if (tick_ * dt < settings_.walk_start_s && c.mode == Mode::kWalk) c.mode = Mode::kStand;

@@ -7,7 +7,7 @@
 #include "control/estimation/state_estimator.h"
 #include "control/gait/foot_placement.h"
 #include "control/gait/gait_settings.h"
-#include "control/gait/stance_trust.h"
+#include "control/gait/stance_ramp.h"
 #include "control/gait/swing_trajectory.h"
 #include "control/mpc/mpc_settings.h"
 #include "control/thoc/thoc_settings.h"
@@ -60,7 +60,7 @@ struct ControllerSettings {
   gait::GaitSettings gait;
   gait::FootPlacementSettings foot_placement;
   gait::SwingSettings swing;
-  gait::StanceTrustSettings stance_trust;  ///< gait timing -> estimator stance weight
+  gait::StanceRampSettings stance_trust;  ///< gait timing -> estimator stance weight
   thoc::ThocSettings thoc;
   LmpcSettings lmpc;
   AnkleMotorSettings ankle;

@@ -167,6 +167,10 @@ std::vector<Binding> bind(ControllerSettings& s) {
       field("foot_placement.max_step_m", fp.max_step_m, kPositive,
             "m, largest horizontal foothold distance from the hip's ground projection"),
       field("foot_placement.gravity_mps2", fp.gravity_mps2, kPositive, "m/s^2, g in the sqrt(z / g) term of eq. 17"),
+      field("foot_placement.k_integral", fp.k_integral, kNonNegative,
+            "1/s, gain on the integral of the velocity error added to eq. 17 (not in the paper); 0: off"),
+      field("foot_placement.max_integral_offset_m", fp.max_integral_offset_m, kNonNegative,
+            "m, largest foothold offset of the integral term (anti wind-up)"),
 
       field("swing.step_height_m", sw.step_height_m, kNonNegative,
             "m, control-point height H (eq. 18; apex 0.75 H), section 6: 0.15"),

@@ -22,6 +22,7 @@ PlannerStage::PlannerStage(const model::Model& model, const ControllerSettings& 
 
 void PlannerStage::reset(const EstimatedState& est) {
   yaw_des_ = est.base.rpy_rad.z();
+  v_error_integral_.reset();
   plan_.valid = false;
 }
 
@@ -61,6 +62,8 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
 
   // Footholds (eq. 17) for the leg in swing, or the next to swing; stance feet at their contact point.
   const gait::GaitState& g = gait.state();
+  if (walking) v_error_integral_.update(s.foot_placement, b.v_WB_W, v_des, dt);
+  else v_error_integral_.reset();
   const double t_stance = s.gait.stance_duration_s;
   for (int f = 0; f < kNumFeet; ++f) {
     const bool swinging = g.legs[f].phase == gait::LegPhase::kSwing;
@@ -78,6 +81,7 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
       fp.height_m = b.p_WB.z() - (est.p_WA[1 - f].z() - s.sole_height_m);
       fp.t_stance_s = t_stance;
       fp.stance_plane_z_m = est.p_WA[1 - f].z() - s.sole_height_m;
+      fp.integral_offset_W = v_error_integral_.offset_W(s.foot_placement);
       const gait::FootPlacement hold = gait::plan_foothold(s.foot_placement, fp);
       plan_.foothold_W[f] = hold.p_WF_des + Eigen::Vector3d(0.0, 0.0, s.sole_height_m);
       // Keep the feet from crossing: in the heading frame the swing foot stays at

@@ -37,6 +37,7 @@ class PlannerStage {
   Eigen::VectorXd q_, u_;
   double yaw_des_ = 0.0;
   MpcPlan plan_;
+  gait::VelocityErrorIntegral v_error_integral_;  ///< integral term of the foothold (foot_placement.h)
 };
 
 }  // namespace strider::controller

@@ -16,9 +16,10 @@ FootPlacement plan_foothold(const FootPlacementSettings& s, const FootPlacementI
   out.neutral_W = 0.5 * in.t_stance_s * v_b;
   out.raibert_W = s.k_raibert_s * (v_b - v_des);
   out.yaw_W = 0.5 * std::sqrt(std::max(in.height_m, 0.0) / s.gravity_mps2) * v_b.cross(w_z);
+  out.integral_W = Eigen::Vector3d(in.integral_offset_W.x(), in.integral_offset_W.y(), 0.0);
 
   // Clamp the horizontal offset from the hip projection to a reachable step.
-  Eigen::Vector2d offset = (out.neutral_W + out.raibert_W + out.yaw_W).head<2>();
+  Eigen::Vector2d offset = (out.neutral_W + out.raibert_W + out.yaw_W + out.integral_W).head<2>();
   const double len = offset.norm();
   if (len > s.max_step_m) {
     offset *= s.max_step_m / len;
@@ -27,6 +28,17 @@ FootPlacement plan_foothold(const FootPlacementSettings& s, const FootPlacementI
   out.p_WF_des.head<2>() = out.hip_W.head<2>() + offset;
   out.p_WF_des.z() = in.stance_plane_z_m - s.touchdown_depth_m;
   return out;
+}
+
+void VelocityErrorIntegral::update(const FootPlacementSettings& s, const Eigen::Vector3d& v_b_W,
+                                   const Eigen::Vector3d& v_des_W, double dt_s) {
+  integral_m_ += (v_b_W - v_des_W).head<2>() * dt_s;
+  const double offset = s.k_integral * integral_m_.norm();
+  if (offset > s.max_integral_offset_m) integral_m_ *= s.max_integral_offset_m / offset;
+}
+
+Eigen::Vector3d VelocityErrorIntegral::offset_W(const FootPlacementSettings& s) const {
+  return Eigen::Vector3d(s.k_integral * integral_m_.x(), s.k_integral * integral_m_.y(), 0.0);
 }
 
 }  // namespace strider::gait

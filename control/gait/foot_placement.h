@@ -1,10 +1,13 @@
 #pragma once
 // Swing-foot target (paper eq. 17), all vectors in world W (m, m/s):
 //   p_f_des = p_com + R_WB p_B_hip + t_stance/2 v_b + k (v_b - v_b_des)
-//             + 1/2 sqrt(z/g) v_b x w_z_des
+//             + 1/2 sqrt(z/g) v_b x w_z_des  [+ integral_offset_W]
 // with v_b, v_b_des the horizontal parts of the CoM velocity (z component dropped), w_z_des
 // = [0, 0, yaw rate]. The horizontal offset from the hip's projection (terms 3-5) is clamped
 // to max_step_m; z is the stance plane minus touchdown_depth_m (touch slightly early).
+// integral_offset_W is an addition to the paper: k_i times the integral of v_b - v_b_des,
+// kept by the caller (VelocityErrorIntegral); it removes the steady-state speed error the
+// proportional Raibert term leaves (in SIL 1 m/s commanded gave 0.59 m/s with k = 0.1 s).
 // Pure function, real-time safe.
 #include <Eigen/Dense>
 
@@ -20,6 +23,23 @@ struct FootPlacementSettings {
   /// 0.40 m: a 0.76 m leg at 0.75 m base height reaches about 0.45 m, keep some margin.
   double max_step_m = 0.40;
   double gravity_mps2 = 9.81;
+  /// Integral gain k_i (1/s): offset = k_i * integral of (v_b - v_b_des) dt, >= 0; 0: the paper's eq. 17.
+  double k_integral = 0.0;
+  /// Largest |integral offset| (m), >= 0 (anti wind-up).
+  double max_integral_offset_m = 0.1;
+};
+
+/// Integral of the horizontal velocity error for the integral term; update at the planner rate.
+class VelocityErrorIntegral {
+ public:
+  /// Adds (v_b - v_b_des) dt (x-y), then clamps so |k_i * integral| <= max_integral_offset_m. Real-time safe.
+  void update(const FootPlacementSettings& s, const Eigen::Vector3d& v_b_W, const Eigen::Vector3d& v_des_W, double dt_s);
+  void reset() { integral_m_.setZero(); }
+  /// k_i * integral, m, W (z = 0).
+  Eigen::Vector3d offset_W(const FootPlacementSettings& s) const;
+
+ private:
+  Eigen::Vector2d integral_m_ = Eigen::Vector2d::Zero();
 };
 
 /// Inputs of eq. 17 for one leg.
@@ -33,6 +53,7 @@ struct FootPlacementInput {
   double height_m = 0.75;                               ///< z of eq. 17 (CoM height over the ground)
   double t_stance_s = 0.25;                             ///< stance duration
   double stance_plane_z_m = 0.0;                        ///< ground height under the stance foot
+  Eigen::Vector3d integral_offset_W = Eigen::Vector3d::Zero();  ///< VelocityErrorIntegral::offset_W (z ignored)
 };
 
 /// The terms of eq. 17 separately (W), for telemetry and tests; p_WF_des is their sum after clamping.
@@ -41,6 +62,7 @@ struct FootPlacement {
   Eigen::Vector3d neutral_W = Eigen::Vector3d::Zero();   ///< t_stance/2 v_b
   Eigen::Vector3d raibert_W = Eigen::Vector3d::Zero();   ///< k (v_b - v_b_des)
   Eigen::Vector3d yaw_W = Eigen::Vector3d::Zero();       ///< 1/2 sqrt(z/g) v_b x w_z_des
+  Eigen::Vector3d integral_W = Eigen::Vector3d::Zero();  ///< integral term (input, z dropped)
   Eigen::Vector3d p_WF_des = Eigen::Vector3d::Zero();    ///< foothold target
   bool clamped = false;                                  ///< offset limited to max_step_m
 };

@@ -76,5 +76,29 @@ TEST(FootPlacement, HugeDisturbanceIsClampedToAReachableStep) {
   EXPECT_NEAR(offset.x() / offset.y(), 4.0 / 3.0, 1e-12);
 }
 
+TEST(FootPlacement, IntegralTermAccumulatesTheVelocityErrorAndIsClamped) {
+  FootPlacementSettings s;
+  s.k_integral = 0.5;
+  s.max_integral_offset_m = 0.05;
+  VelocityErrorIntegral integ;
+  const Eigen::Vector3d v_b(0.6, 0.1, 0.3), v_des(1.0, 0.1, 0.0);  // z ignored
+  for (int k = 0; k < 10; ++k) integ.update(s, v_b, v_des, 0.01);
+  // 10 x 0.01 s x (-0.4 m/s) = -0.04 m; times k_i = -0.02 m, under the clamp.
+  EXPECT_LT((integ.offset_W(s) - Eigen::Vector3d(-0.02, 0.0, 0.0)).norm(), 1e-12);
+  FootPlacementInput in = base_input();
+  in.v_WB_W = v_b;
+  in.v_des_W = v_des;
+  in.integral_offset_W = integ.offset_W(s);
+  const FootPlacement with = plan_foothold(s, in);
+  in.integral_offset_W.setZero();
+  const FootPlacement without = plan_foothold(s, in);
+  EXPECT_LT((with.p_WF_des - without.p_WF_des - Eigen::Vector3d(-0.02, 0.0, 0.0)).norm(), 1e-12);
+  // Anti wind-up: a long error saturates at max_integral_offset_m, and reset() clears it.
+  for (int k = 0; k < 10000; ++k) integ.update(s, v_b, v_des, 0.01);
+  EXPECT_NEAR(integ.offset_W(s).norm(), 0.05, 1e-12);
+  integ.reset();
+  EXPECT_EQ(integ.offset_W(s).norm(), 0.0);
+}
+
 }  // namespace
 }  // namespace strider::gait

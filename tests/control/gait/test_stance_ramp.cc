@@ -1,4 +1,4 @@
-// Stance trust from the gait timing: 1 for the stance held since reset, 0 in swing, linear ramps
+// Stance ramp weight from the gait timing: 1 for the stance held since reset, 0 in swing, linear ramps
 // after a touchdown and before the nominal lift-off, checked against the scheduler's own clock.
 #include <gtest/gtest.h>
 
@@ -6,25 +6,25 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "control/gait/stance_trust.h"
+#include "control/gait/stance_ramp.h"
 
 namespace strider::gait {
 namespace {
 
 constexpr double kDt = 0.002;
 
-TEST(StanceTrust, StandingFromResetIsTrusted) {
+TEST(StanceRamp, StandingFromResetIsTrusted) {
   GaitScheduler g{GaitSettings{}};
   g.update(kDt, {400.0, 400.0});
-  const auto trust = stance_trust(g, StanceTrustSettings{});
+  const auto trust = stance_ramp(g, StanceRampSettings{});
   EXPECT_DOUBLE_EQ(trust[0], 1.0);
   EXPECT_DOUBLE_EQ(trust[1], 1.0);
 }
 
-TEST(StanceTrust, RampsAfterTouchdownAndBeforeLiftoff) {
+TEST(StanceRamp, RampsAfterTouchdownAndBeforeLiftoff) {
   GaitSettings gs;  // T_sw = T_st = 0.25 s: no double support, lift-off at the other's touchdown
   GaitScheduler g(gs);
-  StanceTrustSettings ts;
+  StanceRampSettings ts;
   ts.ramp_in_s = 0.05;
   ts.ramp_out_s = 0.04;
   g.set_mode(GaitMode::kWalk);
@@ -37,7 +37,7 @@ TEST(StanceTrust, RampsAfterTouchdownAndBeforeLiftoff) {
       fz[f] = (l.phase == LegPhase::kStance || l.time_in_phase_s + kDt >= gs.swing_duration_s) ? 400.0 : 0.0;
     }
     const GaitState& st = g.update(kDt, fz);
-    const auto trust = stance_trust(g, ts);
+    const auto trust = stance_ramp(g, ts);
     for (int f = 0; f < kNumFeet; ++f) {
       const LegState& l = st.legs[f];
       if (l.phase == LegPhase::kSwing) {
@@ -61,23 +61,24 @@ TEST(StanceTrust, RampsAfterTouchdownAndBeforeLiftoff) {
   EXPECT_TRUE(checked_out);
 }
 
-TEST(StanceTrust, ZeroRampsAreSteps) {
+TEST(StanceRamp, ZeroRampsAreSteps) {
   GaitScheduler g{GaitSettings{}};
   g.set_mode(GaitMode::kWalk);
   for (int k = 0; k < 300; ++k) g.update(kDt, {400.0, 400.0});
-  const auto trust = stance_trust(g, StanceTrustSettings{0.0, 0.0});
+  // ramp_out 0 disables the lift-off ramp (a zero-length ramp would otherwise read 0 at lift-off).
+  const auto trust = stance_ramp(g, StanceRampSettings{0.0, 0.0});
   for (int f = 0; f < kNumFeet; ++f)
     EXPECT_EQ(trust[f], g.state().legs[f].phase == LegPhase::kStance ? 1.0 : 0.0);
 }
 
-TEST(StanceTrust, SettingsValidationNamesTheField) {
+TEST(StanceRamp, SettingsValidationNamesTheField) {
   try {
-    validate(StanceTrustSettings{-0.01, 0.05});
+    validate(StanceRampSettings{-0.01, 0.05});
     FAIL() << "negative ramp accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("ramp_in_s"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(validate(StanceTrustSettings{0.05, std::nan("")}), std::invalid_argument);
+  EXPECT_THROW(validate(StanceRampSettings{0.05, std::nan("")}), std::invalid_argument);
 }
 
 }  // namespace
