@@ -17,9 +17,11 @@ sole_height_m: 0.06
 # rad, desired yaw kept within this of the estimate
 max_yaw_lead_rad: 1
 # m, lateral distance kept between the feet in the heading frame (foothold clamp after eq. 17)
-min_step_width_m: 0.12
+min_step_width_m: 0.08
 # m, swing contact accepted only this close to the stance foot's height
-touchdown_clearance_m: 0.03
+touchdown_clearance_m: 0.02606276185751543
+# eq. 17 at the base position predicted for the touchdown (p + v t_left); false: the present one (paper)
+foot_placement_predict_touchdown: true
 # s, double support after reset before the first step
 walk_start_s: 0.05
 
@@ -44,7 +46,7 @@ mpc:
   # true: input cost ||u - u_weight||_R about the stance weight share; false: ||u||_R as in eq. 13a
   r_about_weight_share: true
   # friction coefficient (eq. 14b-c), section 6: 0.6
-  mu: 0.42
+  mu: 0.3505917346014968
   # N, normal force lower bound (eq. 14a)
   fz_min_N: 0
   # N, normal force upper bound (eq. 14a), section 6: 600
@@ -57,24 +59,24 @@ mpc:
 # Gait scheduler: alternating single support (time-sharing control), section 6.
 gait:
   # s, swing duration T_sw (eq. 18 phase m = t / T_sw), section 6: at most 0.25
-  swing_duration_s: 0.25
+  swing_duration_s: 0.19516265041153233
   # s, stance duration of one leg, >= swing; double support (stance - swing) / 2 after touchdown
-  stance_duration_s: 0.25
+  stance_duration_s: 0.19516265041153233
   # swing phase from which a contact ends the swing early (before: scuff, ignored)
   early_touchdown_phase: 0.5
   # s, longest wait for contact past the nominal swing end before stance is forced
   late_touchdown_max_s: 0.08
   # N, estimated f_z above which a swing foot is in contact
-  contact_on_N: 60
+  contact_on_N: 78.18969658796188
   # N, f_z below which contact is released, < contact_on_N
-  contact_off_N: 25
+  contact_off_N: 39.09484829398094
   # leg that swings first: 0 left, 1 right
   first_swing_leg: 0
 
 # Raibert foot placement, eq. 17.
 foot_placement:
   # s, Raibert velocity-error gain k (eq. 17)
-  k_raibert_s: 0.1
+  k_raibert_s: 0.25
   # m, foothold target below the stance plane (eq. 17 z), paper: 10 mm
   touchdown_depth_m: 0.01
   # m, largest horizontal foothold distance from the hip's ground projection
@@ -82,44 +84,44 @@ foot_placement:
   # m/s^2, g in the sqrt(z / g) term of eq. 17
   gravity_mps2: 9.81
   # 1/s, gain on the integral of the velocity error added to eq. 17 (not in the paper); 0: off
-  k_integral: 0
+  k_integral: 0.030967928198726003
   # m, largest foothold offset of the integral term (anti wind-up)
   max_integral_offset_m: 0.1
 
 # Bezier swing trajectory, eq. 18.
 swing:
   # m, control-point height H (eq. 18; apex 0.75 H), section 6: 0.15
-  step_height_m: 0.15
+  step_height_m: 0.10123510725616629
   # swing phase from which foothold replanning is ignored
-  replan_freeze_phase: 0.9
+  replan_freeze_phase: 0.5
   # m/s, downward foot speed past the nominal swing end (late touchdown)
   late_extension_speed_mps: 0.3
   # m/s, largest downward foot speed at touchdown (lowers p2 of eq. 18); 0: the paper's p2
-  touchdown_speed_mps: 0.4
+  touchdown_speed_mps: 0.6316108336105778
 
 # Estimator trust in a stance foot being at rest, from the gait timing (docs/estimation.md).
 stance_trust:
   # s, trust in a stance foot rises 0 -> 1 over this time after touchdown (impact, settling)
-  ramp_in_s: 0.05
+  ramp_in_s: 0.08
   # s, and falls 1 -> 0 over this time before the nominal lift-off (unloading, toe roll)
-  ramp_out_s: 0.05
+  ramp_out_s: 0.06384411207369962
 
 # Task-hierarchical whole-body QP (THOC), section 5.3 (eq. 19-32), gains section 6 / docs/thoc.md.
 thoc:
   # 1/s^2, base roll/pitch/yaw stiffness (eq. 24), section 6: 20 diag(3, 3, 1)
-  kp_posture: [60, 60, 60]
+  kp_posture: [20, 20, 100.1326885577563]
   # 1/s, base roll/pitch/yaw damping (eq. 24), section 6: 2 diag(3, 3, 1)
-  kd_posture: [6, 6, 6]
+  kd_posture: [3.409667444843461, 3.409667444843461, 7.629304762999485]
   # 1/s^2, base height stiffness (eq. 24), section 6: 300
-  kp_height: 300
+  kp_height: 316.31908436916353
   # 1/s, base height damping (eq. 24), section 6: 30
-  kd_height: 30
+  kd_height: 22.0202251969541
   # 1/s^2, swing foot [x, y, z, yaw] stiffness (eq. 26); section 6: 5 diag(1, 1, 1, 7), stiffer here
-  kp_swing: [900, 900, 900, 300]
+  kp_swing: [339.2944578918651, 339.2944578918651, 339.2944578918651, 113.0981526306217]
   # 1/s, swing foot [x, y, z, yaw] damping (eq. 26); section 6: 0.5 diag(1, 1, 1, 7), stiffer here
-  kd_swing: [60, 60, 60, 30]
+  kd_swing: [28.768331122014235, 28.768331122014235, 28.768331122014235, 16.60940371743121]
   # friction coefficient of the contact limits (eq. 31d, as eq. 14)
-  mu: 0.42
+  mu: 0.3505917346014968
   # N, normal force lower bound on f_mpc + delta_f (eq. 31d)
   fz_min_N: 0
   # N, normal force upper bound on f_mpc + delta_f (eq. 31d)
@@ -184,7 +186,7 @@ estimator:
     # m, leg-kinematics foot position noise per sample
     kin_position_sigma_m: 0.005
     # m/s, stance foot-velocity noise per sample
-    kin_velocity_sigma_mps: 0.05
+    kin_velocity_sigma_mps: 0.14988911013732906
     # m, soft ground-height anchor of stance feet per sample; <= 0: off
     foot_height_sigma_m: 0.02
     # m, height the stance anchor pulls feet to (ankle over the sole: sole_height_m)

@@ -126,6 +126,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "m, lateral distance kept between the feet in the heading frame (foothold clamp after eq. 17)"),
       field("touchdown_clearance_m", s.touchdown_clearance_m, kNonNegative,
             "m, swing contact accepted only this close to the stance foot's height"),
+      field("foot_placement_predict_touchdown", s.foot_placement_predict_touchdown,
+            "eq. 17 at the base position predicted for the touchdown (p + v t_left); false: the present one (paper)"),
       field("walk_start_s", s.walk_start_s, kNonNegative, "s, double support after reset before the first step"),
 
       field("mpc.dt_s", m.dt_s, kPositive, "s, MPC step and period (eq. 12 discretisation), section 6: 0.01"),

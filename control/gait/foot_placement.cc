@@ -12,7 +12,7 @@ FootPlacement plan_foothold(const FootPlacementSettings& s, const FootPlacementI
   const Eigen::Vector3d w_z(0.0, 0.0, in.w_z_des_radps);
 
   // Eq. 17 term by term (all W).
-  out.hip_W = in.p_WB_W + in.R_WB * in.p_BH_B;
+  out.hip_W = in.p_WB_W + std::max(in.t_to_touchdown_s, 0.0) * v_b + in.R_WB * in.p_BH_B;
   out.neutral_W = 0.5 * in.t_stance_s * v_b;
   out.raibert_W = s.k_raibert_s * (v_b - v_des);
   out.yaw_W = 0.5 * std::sqrt(std::max(in.height_m, 0.0) / s.gravity_mps2) * v_b.cross(w_z);

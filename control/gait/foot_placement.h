@@ -5,6 +5,9 @@
 // with v_b, v_b_des the horizontal parts of the CoM velocity (z component dropped), w_z_des
 // = [0, 0, yaw rate]. The horizontal offset from the hip's projection (terms 3-5) is clamped
 // to max_step_m; z is the stance plane minus touchdown_depth_m (touch slightly early).
+// p_com is taken where it will be at touchdown, p_com + v_b t_to_touchdown_s (an addition to
+// the paper, whose p_com is the present position: a target frozen late in the swing then lands
+// short by v_b times the time left, 0.1 m at 1.5 m/s, and the robot speeds up; 0 gives eq. 17).
 // integral_offset_W is an addition to the paper: k_i times the integral of v_b - v_b_des,
 // kept by the caller (VelocityErrorIntegral); it removes the steady-state speed error the
 // proportional Raibert term leaves (in SIL 1 m/s commanded gave 0.59 m/s with k = 0.1 s).
@@ -53,12 +56,13 @@ struct FootPlacementInput {
   double height_m = 0.75;                               ///< z of eq. 17 (CoM height over the ground)
   double t_stance_s = 0.25;                             ///< stance duration
   double stance_plane_z_m = 0.0;                        ///< ground height under the stance foot
+  double t_to_touchdown_s = 0.0;                        ///< time until the foot's nominal touchdown, >= 0
   Eigen::Vector3d integral_offset_W = Eigen::Vector3d::Zero();  ///< VelocityErrorIntegral::offset_W (z ignored)
 };
 
 /// The terms of eq. 17 separately (W), for telemetry and tests; p_WF_des is their sum after clamping.
 struct FootPlacement {
-  Eigen::Vector3d hip_W = Eigen::Vector3d::Zero();       ///< p_com + R_WB p_B_hip
+  Eigen::Vector3d hip_W = Eigen::Vector3d::Zero();       ///< p_com + v_b t_to_touchdown + R_WB p_B_hip
   Eigen::Vector3d neutral_W = Eigen::Vector3d::Zero();   ///< t_stance/2 v_b
   Eigen::Vector3d raibert_W = Eigen::Vector3d::Zero();   ///< k (v_b - v_b_des)
   Eigen::Vector3d yaw_W = Eigen::Vector3d::Zero();       ///< 1/2 sqrt(z/g) v_b x w_z_des

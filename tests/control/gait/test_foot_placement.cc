@@ -76,6 +76,22 @@ TEST(FootPlacement, HugeDisturbanceIsClampedToAReachableStep) {
   EXPECT_NEAR(offset.x() / offset.y(), 4.0 / 3.0, 1e-12);
 }
 
+TEST(FootPlacement, TouchdownPredictionShiftsTheHipByTheDistanceStillToTravel) {
+  FootPlacementSettings s;
+  FootPlacementInput in = base_input();
+  in.v_WB_W = {1.2, -0.3, 0.5};  // z ignored
+  const FootPlacement now = plan_foothold(s, in);
+  in.t_to_touchdown_s = 0.08;
+  const FootPlacement later = plan_foothold(s, in);
+  EXPECT_LT((later.hip_W - now.hip_W - Eigen::Vector3d(0.096, -0.024, 0.0)).norm(), 1e-12);
+  EXPECT_LT((later.p_WF_des - now.p_WF_des - Eigen::Vector3d(0.096, -0.024, 0.0)).norm(), 1e-12);
+  // Re-planned as the swing goes on, the target stays put while the base moves at v_b.
+  FootPlacementInput moved = in;
+  moved.p_WB_W += Eigen::Vector3d(1.2, -0.3, 0.0) * 0.05;
+  moved.t_to_touchdown_s = 0.03;
+  EXPECT_LT((plan_foothold(s, moved).p_WF_des - later.p_WF_des).norm(), 1e-12);
+}
+
 TEST(FootPlacement, IntegralTermAccumulatesTheVelocityErrorAndIsClamped) {
   FootPlacementSettings s;
   s.k_integral = 0.5;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "control/controller/cascade_controller.h"
+#include "control/controller/load_controller_settings.h"
 #include "control/robot/load_robot_config.h"
 #include "sim_plant/plant/plant_sim.h"
 #include "tests/support/alloc_counter.h"
@@ -12,16 +13,25 @@
 namespace strider::scenario {
 namespace {
 
+// The product configuration: compiled defaults (= config/controller/default.yaml), tuned on
+// the hydraulic robot.
 SilOptions options() {
   SilOptions o;
   o.robot_yaml = test::source_path("config/robot/strider.yaml");
   return o;
 }
 
+// The torque-source plant runs with its own settings file: the hydraulic tuning is unstable on it
+// (docs/controller.md "Tuning").
+SilOptions ideal_actuator_options() {
+  SilOptions o = options();
+  o.controller = controller::load_controller_settings(test::source_path("config/controller/ideal_actuator.yaml"));
+  return o;
+}
+
 // Stepping in place with the torque-source actuator and the debugging
 // ground-truth estimator: the controller core (gait, foot placement, MPC,
-// THOC) must keep the robot up and at height. This is what the controller
-// achieves today; the hydraulic + Kalman-filter cases are tracked in issue 4.
+// THOC) must keep the robot up and at height.
 TEST(ClosedLoop, SteppingInPlaceIdealActuatorGroundTruthEstimator) {
   const Scenario sc = parse_scenario(R"(
 name: stepping_ideal_truth
@@ -33,7 +43,7 @@ command:
   - {t: 0.0, vx: 0.0}
 plant: {actuator: ideal}
 )", "stepping_ideal_truth");
-  const SilResult r = run_sil(sc, options());
+  const SilResult r = run_sil(sc, ideal_actuator_options());
   ASSERT_TRUE(r.completed);
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
   EXPECT_NEAR(r.metrics.duration_s, 6.0, 0.011);
@@ -62,12 +72,66 @@ command:
   - {t: 8.0, vx: 0.5}
 plant: {actuator: ideal}
 )", "walk_ideal_truth");
-  const SilResult r = run_sil(sc, options());
+  const SilResult r = run_sil(sc, ideal_actuator_options());
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
   // Tracked within the report's 0.15 m/s tolerance up to the full command.
   EXPECT_GE(r.metrics.max_tracked_speed_mps, 0.45);
   EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 0.5, 0.15);
   EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.01);
+}
+
+// The product configuration from here on: hydraulic actuators (plant default), the Kalman
+// filter on the plant's sensor models (scenario default), the compiled controller defaults.
+// Measured on sensor seeds 1-3 with the same margins (docs/results.md); seed 1 here.
+
+TEST(ClosedLoop, SteppingInPlaceHydraulicKalmanFilter) {
+  const Scenario sc = load_scenario(test::source_path("config/scenarios/stand.yaml"));
+  ASSERT_EQ(sc.estimator, EstimatorKind::kKalman);
+  ASSERT_EQ(sc.plant.actuator, ActuatorKind::kHydraulic);
+  const SilResult r = run_sil(sc, options());
+  EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.01);  // measured 0.750
+  EXPECT_GT(r.metrics.height_min_m, 0.74);           // 0.749
+  EXPECT_LT(r.metrics.roll_abs_max_rad, 0.1);        // 0.047-0.054
+  EXPECT_LT(r.metrics.pitch_abs_max_rad, 0.2);       // 0.14: the passive-ankle stance pitches
+}
+
+TEST(ClosedLoop, WalksAtOneMetrePerSecondHydraulicKalmanFilter) {
+  const Scenario sc = load_scenario(test::source_path("config/scenarios/walk_1mps.yaml"));
+  const SilResult r = run_sil(sc, options());
+  EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  EXPECT_GE(r.metrics.max_tracked_speed_mps, 0.95);    // measured 1.00 (the whole command)
+  EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 1.0, 0.1); // 0.94-0.95
+  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);
+}
+
+// Paper case A shortened to 1.5 m/s (config/scenarios/paper_case_a_short.yaml). Asserted: the
+// paper's no-fall, height (0.75 +- 0.02 m) and roll (<= 0.05 rad) thresholds, which hold, and the
+// speed reached today (tracked to 1.28-1.30 m/s, 1.38 m/s over the last 2 s); the paper's speed
+// threshold (tracked to the full 1.5 m/s, last-2 s mean within 0.1 of it) is not reached yet.
+TEST(ClosedLoop, PaperCaseAShortHydraulicKalmanFilter) {
+  const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_a_short.yaml"));
+  const SilResult r = run_sil(sc, options());
+  EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);
+  EXPECT_GT(r.metrics.height_min_m, 0.73);
+  EXPECT_LE(r.metrics.roll_abs_max_rad, 0.05);
+  EXPECT_GE(r.metrics.max_tracked_speed_mps, 1.25);
+  EXPECT_GE(r.metrics.vx_mean_last2s_mps, 1.3);
+}
+
+// Paper case B (config/scenarios/paper_case_b.yaml): the 30 N s +x push is survived and the
+// commanded speed regained within the paper's 3 s (measured 0.5 s); the 57.5 N s lateral push
+// that follows still fells the robot (docs/results.md), so the run's fall is not asserted.
+TEST(ClosedLoop, PaperCaseBForwardPushHydraulicKalmanFilter) {
+  const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_b.yaml"));
+  const SilResult r = run_sil(sc, options());
+  ASSERT_EQ(r.metrics.disturbances.size(), 3u);
+  const DisturbanceOutcome& push_x = r.metrics.disturbances[0];
+  EXPECT_NEAR(push_x.disturbance.impulse_Ns(), 30.0, 1e-9);
+  EXPECT_TRUE(push_x.survived);
+  ASSERT_TRUE(push_x.recovery_s.has_value());
+  EXPECT_LE(*push_x.recovery_s, 3.0);
 }
 
 // Lockstep runs are deterministic: the same scenario twice gives bit-identical

@@ -1,0 +1,237 @@
+# strider controller settings for the torque-source plant (plant.actuator: ideal), used by the
+# ideal-actuator closed-loop tests and for debugging the controller core without the hydraulics.
+# It is the tuning before the hydraulic search (commit 511012e's defaults): the default settings
+# (config/controller/default.yaml, tuned on the hydraulic robot) are unstable on the ideal plant
+# (a growing forward-speed oscillation of ~1.6 s period, docs/controller.md "Tuning"). Keys as in
+# docs/controller-config.md; keys absent here keep the compiled default.
+
+# lower layer: mpc_thoc (THOC, section 5.3) | lmpc (J' f baseline, section 6)
+lower_layer: mpc_thoc
+# s, servo + estimation period (1 kHz)
+servo_period_s: 0.001
+# servo ticks per THOC update (2: 500 Hz)
+thoc_divider: 2
+# servo ticks per MPC update (10: 100 Hz); servo_period_s * mpc_divider must equal mpc.dt_s
+mpc_divider: 10
+# m, default desired base height (0.75 m nominal)
+height_m: 0.75
+# m, ankle axis above the sole (estimator.base.ground_height_m is set separately)
+sole_height_m: 0.06
+# rad, desired yaw kept within this of the estimate
+max_yaw_lead_rad: 1
+# m, lateral distance kept between the feet in the heading frame (foothold clamp after eq. 17)
+min_step_width_m: 0.12
+# m, swing contact accepted only this close to the stance foot's height
+touchdown_clearance_m: 0.03
+# s, double support after reset before the first step
+walk_start_s: 0.05
+# eq. 17 at the present base position, as the paper (this tuning predates the touchdown prediction)
+foot_placement_predict_touchdown: false
+
+# Single-rigid-body MPC, paper section 5.1 (eq. 11-16), gains from section 6.
+mpc:
+  # s, MPC step and period (eq. 12 discretisation), section 6: 0.01
+  dt_s: 0.01
+  # steps, prediction horizon N_p (eq. 13), section 6: 3
+  horizon_prediction: 3
+  # moves, control horizon N_c <= N_p (eq. 13), section 6: 1
+  horizon_control: 1
+  # kg, SRB mass m (eq. 11): the whole robot, the feet carry it
+  mass_kg: 45
+  # kg m^2, SRB inertia diagonal about the CoM, yaw-aligned body frame (eq. 11), from the URDF
+  inertia_diag_B_kgm2: [2.767, 2.534, 0.887]
+  # m/s^2, gravity magnitude (13th state, eq. 12)
+  gravity_mps2: 9.81
+  # state weights Q diagonal (eq. 13a) [rpy, p_WB, w_WB_W, v_WB_W, g], section 6
+  q_diag: [3e+06, 3e+06, 1e+07, 0, 0, 1e+09, 1000, 1000, 10000, 0, 0, 1e+06, 0]
+  # input weights R diagonal (eq. 13a) [tau_yaw, f_x, f_y, f_z] left then right, section 6: 0.1
+  r_diag: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1]
+  # true: input cost ||u - u_weight||_R about the stance weight share; false: ||u||_R as in eq. 13a
+  r_about_weight_share: true
+  # friction coefficient (eq. 14b-c), section 6: 0.6
+  mu: 0.42
+  # N, normal force lower bound (eq. 14a)
+  fz_min_N: 0
+  # N, normal force upper bound (eq. 14a), section 6: 600
+  fz_max_N: 600
+  # m, ankle projection to the toe contact (eq. 14c)
+  l_toe_m: 0.12
+  # m, ankle projection to the heel contact (eq. 14c)
+  l_heel_m: 0.08
+
+# Gait scheduler: alternating single support (time-sharing control), section 6.
+gait:
+  # s, swing duration T_sw (eq. 18 phase m = t / T_sw), section 6: at most 0.25
+  swing_duration_s: 0.25
+  # s, stance duration of one leg, >= swing; double support (stance - swing) / 2 after touchdown
+  stance_duration_s: 0.25
+  # swing phase from which a contact ends the swing early (before: scuff, ignored)
+  early_touchdown_phase: 0.5
+  # s, longest wait for contact past the nominal swing end before stance is forced
+  late_touchdown_max_s: 0.08
+  # N, estimated f_z above which a swing foot is in contact
+  contact_on_N: 60
+  # N, f_z below which contact is released, < contact_on_N
+  contact_off_N: 25
+  # leg that swings first: 0 left, 1 right
+  first_swing_leg: 0
+
+# Raibert foot placement, eq. 17.
+foot_placement:
+  # s, Raibert velocity-error gain k (eq. 17)
+  k_raibert_s: 0.1
+  # m, foothold target below the stance plane (eq. 17 z), paper: 10 mm
+  touchdown_depth_m: 0.01
+  # m, largest horizontal foothold distance from the hip's ground projection
+  max_step_m: 0.4
+  # m/s^2, g in the sqrt(z / g) term of eq. 17
+  gravity_mps2: 9.81
+  # 1/s, gain on the integral of the velocity error added to eq. 17 (not in the paper); 0: off
+  k_integral: 0
+  # m, largest foothold offset of the integral term (anti wind-up)
+  max_integral_offset_m: 0.1
+
+# Bezier swing trajectory, eq. 18.
+swing:
+  # m, control-point height H (eq. 18; apex 0.75 H), section 6: 0.15
+  step_height_m: 0.15
+  # swing phase from which foothold replanning is ignored
+  replan_freeze_phase: 0.9
+  # m/s, downward foot speed past the nominal swing end (late touchdown)
+  late_extension_speed_mps: 0.3
+  # m/s, largest downward foot speed at touchdown (lowers p2 of eq. 18); 0: the paper's p2
+  touchdown_speed_mps: 0.4
+
+# Estimator trust in a stance foot being at rest, from the gait timing (docs/estimation.md).
+stance_trust:
+  # s, trust in a stance foot rises 0 -> 1 over this time after touchdown (impact, settling)
+  ramp_in_s: 0.05
+  # s, and falls 1 -> 0 over this time before the nominal lift-off (unloading, toe roll)
+  ramp_out_s: 0.05
+
+# Task-hierarchical whole-body QP (THOC), section 5.3 (eq. 19-32), gains section 6 / docs/thoc.md.
+thoc:
+  # 1/s^2, base roll/pitch/yaw stiffness (eq. 24), section 6: 20 diag(3, 3, 1)
+  kp_posture: [60, 60, 60]
+  # 1/s, base roll/pitch/yaw damping (eq. 24), section 6: 2 diag(3, 3, 1)
+  kd_posture: [6, 6, 6]
+  # 1/s^2, base height stiffness (eq. 24), section 6: 300
+  kp_height: 300
+  # 1/s, base height damping (eq. 24), section 6: 30
+  kd_height: 30
+  # 1/s^2, swing foot [x, y, z, yaw] stiffness (eq. 26); section 6: 5 diag(1, 1, 1, 7), stiffer here
+  kp_swing: [900, 900, 900, 300]
+  # 1/s, swing foot [x, y, z, yaw] damping (eq. 26); section 6: 0.5 diag(1, 1, 1, 7), stiffer here
+  kd_swing: [60, 60, 60, 30]
+  # friction coefficient of the contact limits (eq. 31d, as eq. 14)
+  mu: 0.42
+  # N, normal force lower bound on f_mpc + delta_f (eq. 31d)
+  fz_min_N: 0
+  # N, normal force upper bound on f_mpc + delta_f (eq. 31d)
+  fz_max_N: 600
+  # m, ankle to toe contact (eq. 31d yaw-moment limit)
+  l_toe_m: 0.12
+  # m, ankle to heel contact (eq. 31d yaw-moment limit)
+  l_heel_m: 0.08
+  # fraction of the URDF effort limit used as the torque bound (eq. 31c)
+  torque_limit_fraction: 1
+  # Tikhonov weight added to every level's Hessian (keeps it positive definite)
+  regularization: 1e-08
+
+# LMPC baseline lower layer (lower_layer: lmpc): stance tau = -J' f_mpc + h, swing task-space PD.
+lmpc:
+  # 1/s^2, swing foot task-space stiffness per unit mass
+  kp_swing: [900, 900, 900]
+  # 1/s, swing foot task-space damping per unit mass
+  kd_swing: [60, 60, 60]
+  # kg, mass that turns the task-space PD into a foot force
+  swing_effective_mass_kg: 3
+
+# Passive-ankle foot-pitch motor: keeps the strip foot level in swing, limp in stance.
+ankle:
+  # Nm/rad, foot-pitch motor stiffness in swing
+  kp_Nm_per_rad: 15
+  # Nm s/rad, foot-pitch motor damping in swing
+  kd_Nm_s_per_rad: 0.4
+  # Nm, foot-pitch motor torque limit
+  max_torque_Nm: 10
+  # Nm s/rad, viscous ankle torque in stance (no stiffness: the ankle stays limp)
+  stance_damping_Nm_s_per_rad: 0
+
+# State estimator (section 4, docs/estimation.md).
+estimator:
+
+  # Complementary orientation filter (IMU -> R_WB, gyro bias).
+  orientation:
+    # 1/s, pull toward the IMU quaternion (crossover kp / 2 pi Hz); <= 0: passthrough
+    kp_per_s: 1
+    # 1/s^2, gyro-bias learning gain (kp^2 / 4: critically damped); 0: off
+    ki_per_s2: 0.25
+    # rad/s, initial gyro bias in the IMU/base frame B (e.g. standstill calibration)
+    initial_gyro_bias_B: [0, 0, 0]
+    # rad/s, clamp on each gyro-bias component
+    max_gyro_bias_radps: 0.1
+    # rad/s, gyro reading per axis above this is bad input (2000 deg/s MEMS range)
+    max_gyro_radps: 35
+    # s, larger or non-positive dt is bad input
+    max_dt_s: 0.1
+
+  # Linear Kalman filter for base position / velocity, feet and accel bias (section 4, Fig. 3).
+  base:
+    # m/s^2/sqrt(Hz), acceleration process noise density
+    accel_noise_mps2_rtHz: 0.3
+    # m/s^3/sqrt(Hz), accelerometer-bias random walk
+    accel_bias_rw_mps3_rtHz: 0.001
+    # m/s/sqrt(Hz), stance-foot drift (micro-slip)
+    foot_stance_rw_mps_rtHz: 0.002
+    # m/s/sqrt(Hz), swing-foot random walk (lets it float)
+    foot_swing_rw_mps_rtHz: 2
+    # m, leg-kinematics foot position noise per sample
+    kin_position_sigma_m: 0.005
+    # m/s, stance foot-velocity noise per sample
+    kin_velocity_sigma_mps: 0.05
+    # m, soft ground-height anchor of stance feet per sample; <= 0: off
+    foot_height_sigma_m: 0.02
+    # m, height the stance anchor pulls feet to (ankle over the sole: sole_height_m)
+    ground_height_m: 0.06
+    # stance probability from which a foot is in stance
+    stance_threshold: 0.5
+    # chi-square (3 dof) bound on a stance foot's velocity innovation: above, the foot slips this tick; <= 0: off
+    velocity_gate_chi2: 16.3
+    # ticks a stance foot is gated in a row, with no other foot passing, before it is accepted
+    max_gated_ticks: 50
+    # estimate the accelerometer bias (false: 0)
+    estimate_accel_bias: true
+    # m, initial std of p_WB and of the feet
+    initial_position_sigma_m: 0.01
+    # m/s, initial std of v_WB_W
+    initial_velocity_sigma_mps: 0.5
+    # m/s^2, initial std of the accelerometer bias (~30 mg)
+    initial_accel_bias_sigma_mps2: 0.3
+    # m, base height at initialisation when no foot is in stance
+    initial_height_m: 0.75
+    # s, larger or non-positive dt is bad input
+    max_dt_s: 0.1
+    # m/s^2, specific force per axis above this (16 g) is bad input
+    max_specific_force_mps2: 160
+    # m, |p_BF_B| above this (beyond any leg) is bad input
+    max_foot_distance_m: 2
+    # m/s, |v_BF_B| above this is bad input
+    max_foot_speed_mps: 30
+    # skipped ticks in a row after which the filter re-initialises
+    max_consecutive_bad_inputs: 20
+    # m/s^2, gravity vector in W
+    gravity_W: [0, 0, -9.81]
+
+# Contact wrench from joint torques (eq. 10 actuated rows) and contact flag with hysteresis.
+contact_force:
+  # Tikhonov lambda / sigma_max(J_ca') of the damped pseudo-inverse
+  damping_ratio: 0.001
+  # N, f_z at or above which the contact flag turns on
+  contact_on_N: 80
+  # N, f_z at or below which the contact flag turns off, < contact_on_N
+  contact_off_N: 40
+  # s, first-order low-pass on f_c before the flag; 0: off
+  filter_time_constant_s: 0
+  # s, larger or non-positive dt is bad input
+  max_dt_s: 0.1
