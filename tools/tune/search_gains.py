@@ -1,0 +1,194 @@
+#!/usr/bin/env python3
+"""Random search of controller settings in lockstep SIL (docs/controller.md, "Tuning").
+
+Each candidate is a controller settings YAML (only the searched keys; the rest keep the
+compiled defaults) run through `strider-scenario run` on a suite of scenarios and sensor
+seeds; the score adds, per run, the fraction of the scenario survived, the tracked speed
+over the commanded one for walking scenarios and the share of pushes survived. Candidates
+are drawn around a centre (the defaults, or --center FILE's values) by perturbing a random
+subset of the parameters, plus some drawn uniformly from the whole range.
+
+  tools/tune/search_gains.py --build build --out /tmp/tune --candidates 200
+  tools/tune/search_gains.py --build build --out /tmp/tune --center tools/tune/default_center.json
+
+tools/tune/default_center.json holds the shipped defaults in this script's parameters.
+
+Writes OUT/results.jsonl (one line per candidate), OUT/cfg/N.yaml and OUT/best.yaml.
+Lockstep runs are deterministic: a candidate's score is reproducible bit for bit.
+"""
+import argparse
+import json
+import math
+import os
+import random
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+# key -> (low, high, log-uniform?). Vectors: one value broadcast to the listed components.
+SPACE = {
+    "swing.touchdown_speed_mps": (0.2, 0.8, False),
+    "swing.step_height_m": (0.08, 0.18, False),
+    "swing.replan_freeze_phase": (0.5, 0.95, False),
+    "thoc.kp_swing_xyz": (200.0, 1500.0, True),
+    "thoc.swing_damping_ratio": (0.5, 1.2, False),
+    "thoc.kp_posture_rp": (20.0, 150.0, True),
+    "thoc.kp_posture_yaw": (20.0, 150.0, True),
+    "thoc.posture_damping_ratio": (0.3, 1.0, False),
+    "thoc.kp_height": (100.0, 600.0, True),
+    "thoc.height_damping_ratio": (0.5, 1.2, False),
+    "foot_placement.k_raibert_s": (0.0, 0.25, False),
+    "foot_placement.k_integral": (0.0, 0.15, False),
+    "gait.swing_duration_s": (0.18, 0.25, False),
+    "gait.contact_on_N": (40.0, 120.0, False),
+    "stance_trust.ramp_in_s": (0.01, 0.08, False),
+    "stance_trust.ramp_out_s": (0.01, 0.08, False),
+    "estimator.base.kin_velocity_sigma_mps": (0.02, 0.2, True),
+    "min_step_width_m": (0.08, 0.2, False),
+    "mu": (0.3, 0.5, False),
+    "touchdown_clearance_m": (0.02, 0.06, False),
+}
+
+# (scenario file, duration s, kind): kind "walk" scores tracked speed, "push" the pushes.
+SUITE = [
+    ("config/scenarios/stand.yaml", 6.0, "stand"),
+    ("config/scenarios/walk_1mps.yaml", 8.0, "walk"),
+    ("config/scenarios/paper_case_a_short.yaml", 12.0, "walk"),
+    ("config/scenarios/paper_case_b.yaml", 12.0, "push"),
+]
+
+
+def settings_yaml(p):
+    """The candidate as controller settings YAML (flow style; every value explicit)."""
+    ks, zs = p["thoc.kp_swing_xyz"], p["thoc.swing_damping_ratio"]
+    kds = 2.0 * zs * math.sqrt(ks)
+    kp_rp, kp_y, zp = p["thoc.kp_posture_rp"], p["thoc.kp_posture_yaw"], p["thoc.posture_damping_ratio"]
+    kph, zh = p["thoc.kp_height"], p["thoc.height_damping_ratio"]
+    t_sw = p["gait.swing_duration_s"]
+    lines = [
+        f"min_step_width_m: {p['min_step_width_m']!r}",
+        f"touchdown_clearance_m: {p['touchdown_clearance_m']!r}",
+        f"mpc: {{mu: {p['mu']!r}}}",
+        f"gait: {{swing_duration_s: {t_sw!r}, stance_duration_s: {t_sw!r}, "
+        f"contact_on_N: {p['gait.contact_on_N']!r}, contact_off_N: {0.5 * p['gait.contact_on_N']!r}}}",
+        f"foot_placement: {{k_raibert_s: {p['foot_placement.k_raibert_s']!r}, "
+        f"k_integral: {p['foot_placement.k_integral']!r}}}",
+        f"swing: {{step_height_m: {p['swing.step_height_m']!r}, "
+        f"replan_freeze_phase: {p['swing.replan_freeze_phase']!r}, "
+        f"touchdown_speed_mps: {p['swing.touchdown_speed_mps']!r}}}",
+        f"stance_trust: {{ramp_in_s: {p['stance_trust.ramp_in_s']!r}, ramp_out_s: {p['stance_trust.ramp_out_s']!r}}}",
+        "thoc:",
+        f"  mu: {p['mu']!r}",
+        f"  kp_posture: [{kp_rp!r}, {kp_rp!r}, {kp_y!r}]",
+        f"  kd_posture: [{2 * zp * math.sqrt(kp_rp)!r}, {2 * zp * math.sqrt(kp_rp)!r}, {2 * zp * math.sqrt(kp_y)!r}]",
+        f"  kp_height: {kph!r}",
+        f"  kd_height: {2 * zh * math.sqrt(kph)!r}",
+        f"  kp_swing: [{ks!r}, {ks!r}, {ks!r}, {ks / 3!r}]",
+        f"  kd_swing: [{kds!r}, {kds!r}, {kds!r}, {kds / math.sqrt(3)!r}]",
+        f"estimator: {{base: {{kin_velocity_sigma_mps: {p['estimator.base.kin_velocity_sigma_mps']!r}}}}}",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def draw(rng, centre, share=0.4, width=0.15):
+    """Perturb a random share of the parameters of centre (or all, uniformly, if centre is None)."""
+    p = {}
+    for k, (lo, hi, log) in SPACE.items():
+        if centre is None:
+            p[k] = math.exp(rng.uniform(math.log(lo), math.log(hi))) if log else rng.uniform(lo, hi)
+        else:
+            v = centre[k]
+            if rng.random() < share:
+                v = min(hi, max(lo, v + rng.gauss(0.0, width * (hi - lo))))
+            p[k] = v
+    return p
+
+
+def scenario_with_seed(src, seed, out_dir):
+    """A copy of the scenario with plant.seed set (block-style plant: map, or none)."""
+    lines = open(os.path.join(ROOT, src)).read().splitlines()
+    plant = [i for i, line in enumerate(lines) if line.startswith("plant:")]
+    if not plant:
+        lines += ["plant:", f"  seed: {seed}"]
+    elif lines[plant[0]].strip() == "plant:":
+        lines.insert(plant[0] + 1, f"  seed: {seed}")
+    else:
+        sys.exit(f"{src}: plant: must be a block map (one key per line) for --seeds")
+    path = os.path.join(out_dir, f"{os.path.basename(src)[:-5]}_s{seed}.yaml")
+    open(path, "w").write("\n".join(lines) + "\n")
+    return path
+
+
+def run_candidate(args, idx, p, scenarios):
+    cfg = os.path.join(args.out, "cfg", f"{idx}.yaml")
+    open(cfg, "w").write(settings_yaml(p))
+    score, detail = 0.0, {}
+    for path, duration, kind in scenarios:
+        run_dir = os.path.join(args.out, "runs", f"{idx}_{os.path.basename(path)[:-5]}")
+        subprocess.run([os.path.join(args.build, "bin", "strider-scenario"), "run", path, "--out", run_dir,
+                        "--no-plots", "--controller", cfg], capture_output=True, check=False)
+        try:
+            r = json.load(open(os.path.join(run_dir, "report.json")))
+        except (OSError, ValueError):
+            return idx, -1.0, {"error": path}, p
+        survived = 1.0 if not r["fell"] else (r["fall_time_s"] or 0.0) / duration
+        score += survived
+        name = os.path.basename(path)[:-5]
+        detail[name] = round(survived, 2)
+        if kind == "walk":
+            v_cmd = max(r["vx_cmd_final_mps"], 1e-6)
+            score += (r["max_tracked_speed_mps"] or 0.0) / v_cmd
+            detail[name + "_v"] = r["max_tracked_speed_mps"]
+        if kind == "push" and r["disturbances"]:
+            n = sum(1 for d in r["disturbances"] if d["survived"])
+            score += n / len(r["disturbances"])
+            detail[name + "_pushes"] = n
+    return idx, score / max(len(scenarios), 1), detail, p
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"), help="build directory with bin/strider-scenario")
+    ap.add_argument("--out", required=True, help="output directory")
+    ap.add_argument("--candidates", type=int, default=100)
+    ap.add_argument("--seeds", default="1,2", help="plant sensor seeds, comma separated")
+    ap.add_argument("--center", help="JSON file with a candidate's parameters (best.json, default_center.json)")
+    ap.add_argument("--uniform-share", type=float, default=0.3, help="share of candidates drawn uniformly")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--rng-seed", type=int, default=1)
+    ap.add_argument("--min-score", type=float, help="exit 1 if the best score is below this (smoke test)")
+    args = ap.parse_args()
+    for sub in ("cfg", "runs", "scenarios"):
+        os.makedirs(os.path.join(args.out, sub), exist_ok=True)
+    scenarios = [(scenario_with_seed(src, int(s), os.path.join(args.out, "scenarios")), dur, kind)
+                 for src, dur, kind in SUITE for s in args.seeds.split(",")]
+    centre = json.load(open(args.center)) if args.center else None
+    rng = random.Random(args.rng_seed)
+    jobs = []
+    for i in range(args.candidates):
+        if i == 0 and centre is not None:  # the centre itself first: the score to beat
+            jobs.append((i, dict(centre)))
+            continue
+        uniform = centre is None or rng.random() < args.uniform_share
+        jobs.append((i, draw(rng, None if uniform else centre)))
+    best = (-1.0, None)
+    with ThreadPoolExecutor(args.jobs) as ex, open(os.path.join(args.out, "results.jsonl"), "a") as f:
+        for idx, score, detail, p in ex.map(lambda a: run_candidate(args, a[0], a[1], scenarios), jobs):
+            f.write(json.dumps({"i": idx, "score": score, "detail": detail, "p": p}) + "\n")
+            f.flush()
+            print(f"{idx:4d} {score:6.3f} {detail}", flush=True)
+            if score > best[0]:
+                best = (score, p)
+                open(os.path.join(args.out, "best.yaml"), "w").write(settings_yaml(p))
+                json.dump(p, open(os.path.join(args.out, "best.json"), "w"), indent=1)
+    print(f"best {best[0]:.3f}: {os.path.join(args.out, 'best.yaml')}")
+    if args.min_score is not None and best[0] < args.min_score:
+        print(f"best score {best[0]:.3f} below --min-score {args.min_score}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
