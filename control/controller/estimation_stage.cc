@@ -70,7 +70,7 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
   // The quasi-static force estimate also sees a swinging leg's inertia, so the
   // filter takes stance from the gait (contact state driven by the force estimate,
   // with hysteresis and a kinematic touchdown gate, weighted by the stance timing:
-  // gait/stance_trust.h), and a foot clearly above the other one is never in stance.
+  // gait/stance_ramp.h), and a foot clearly above the other one is never in stance.
   const double z0 = (b.R_WB * feet[0].p_BF_B).z(), z1 = (b.R_WB * feet[1].p_BF_B).z();
   for (int f = 0; f < kNumFeet; ++f) {
     const double above = f == 0 ? z0 - z1 : z1 - z0;

@@ -30,8 +30,9 @@ class EstimationStage {
 
   /// One servo tick of dt_s. Real-time safe; writes and returns state().
   /// `stance_trust`: per foot, how far the filter may take it to be at rest, in [0, 1]
-  /// (gait::stance_trust of the THOC stage's gait; 0 in swing). `base_override` (debugging in simulation only, never on
-  /// the robot): use this base state instead of the filter's; the filter still runs.
+  /// (gait::stance_ramp of the THOC stage's gait with settings.stance_trust; 0 in swing).
+  /// `base_override` (debugging in simulation only, never on the robot): use this base
+  /// state instead of the filter's; the filter still runs.
   const EstimatedState& update(const SensorFrame& s, double dt_s, const std::array<double, kNumFeet>& stance_trust,
                                const estimation::BaseState* base_override = nullptr);
 

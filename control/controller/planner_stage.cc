@@ -84,9 +84,9 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
       fp.integral_offset_W = v_error_integral_.offset_W(s.foot_placement);
       // Nominal touchdown: the rest of this swing, or lift-off then a whole swing.
       const double T_sw = s.gait.swing_duration_s;
-      fp.t_to_touchdown_s = swinging ? std::max(T_sw - g.legs[f].time_in_phase_s, 0.0)
-                                     : std::min(gait.time_to_liftoff_s(f), T_sw) + T_sw;
-      if (!s.foot_placement_predict_touchdown) fp.t_to_touchdown_s = 0.0;
+      if (s.foot_placement_predict_touchdown)
+        fp.t_to_touchdown_s = swinging ? std::max(T_sw - g.legs[f].time_in_phase_s, 0.0)
+                                       : std::min(gait.time_to_liftoff_s(f), T_sw) + T_sw;
       const gait::FootPlacement hold = gait::plan_foothold(s.foot_placement, fp);
       plan_.foothold_W[f] = hold.p_WF_des + Eigen::Vector3d(0.0, 0.0, s.sole_height_m);
       // Keep the feet from crossing: in the heading frame the swing foot stays at

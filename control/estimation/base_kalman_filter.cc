@@ -127,8 +127,9 @@ EstimatorStatus BaseKalmanFilter::update(const Eigen::Matrix3d& R_WB, const Eige
   }
 
   // 2. Which stance feet are at rest (slip gate), 3. predict with the IMU, 4. correct with the legs.
-  classify_feet(R_WB, w_WB_B, f_B_mps2, feet, dt_s);
-  predict(R_WB, f_B_mps2, dt_s);
+  a_WB_W_ = R_WB * (f_B_mps2 - x_.segment<3>(kBias)) + settings_.gravity_W;  // a_W = R_WB (f_B - b_a) + g_W
+  classify_feet(R_WB, w_WB_B, feet, dt_s);
+  predict(R_WB, dt_s);
   correct(R_WB, w_WB_B, feet);
 
   // 5. Numerical guard: restore the last finite state with the initial covariance.
@@ -149,11 +150,10 @@ Eigen::Vector3d BaseKalmanFilter::kinematic_velocity(const Eigen::Matrix3d& R_WB
 }
 
 void BaseKalmanFilter::classify_feet(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_WB_B,
-                                     const Eigen::Vector3d& f_B, const FeetKinematics& feet, double dt) {
+                                     const FeetKinematics& feet, double dt) {
   // Innovation of the foot-at-rest velocity against the IMU-predicted velocity, with its
   // covariance S = P_vv + Q_vv + R_v (the velocity row's H is the identity on v).
-  const Eigen::Vector3d a_W = R_WB * (f_B - x_.segment<3>(kBias)) + settings_.gravity_W;
-  const Eigen::Vector3d v_pred = x_.segment<3>(kV) + a_W * dt;
+  const Eigen::Vector3d v_pred = x_.segment<3>(kV) + a_WB_W_ * dt;
   const double qa = settings_.accel_noise_mps2_rtHz * settings_.accel_noise_mps2_rtHz;
   const double rv = settings_.kin_velocity_sigma_mps * settings_.kin_velocity_sigma_mps;
   std::array<bool, kNumFeet> fails{};
@@ -185,10 +185,9 @@ void BaseKalmanFilter::classify_feet(const Eigen::Matrix3d& R_WB, const Eigen::V
   }
 }
 
-void BaseKalmanFilter::predict(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& f_B, double dt) {
+void BaseKalmanFilter::predict(const Eigen::Matrix3d& R_WB, double dt) {
   const double dt2 = dt * dt;
-  // a_W = R_WB (f_B - b_a) + g_W, then constant-acceleration integration over dt.
-  a_WB_W_ = R_WB * (f_B - x_.segment<3>(kBias)) + settings_.gravity_W;
+  // Constant-acceleration integration of a_WB_W_ (set by update()) over dt.
   x_.segment<3>(kP) += x_.segment<3>(kV) * dt + 0.5 * dt2 * a_WB_W_;
   x_.segment<3>(kV) += a_WB_W_ * dt;
 

@@ -107,11 +107,11 @@ class BaseKalmanFilter {
   bool input_ok(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_WB_B, const Eigen::Vector3d& f_B,
                 const FeetKinematics& feet, double dt_s) const;
   void initialize_from_feet(const Eigen::Matrix3d& R_WB, const FeetKinematics& feet);
-  void classify_feet(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_WB_B, const Eigen::Vector3d& f_B,
-                     const FeetKinematics& feet, double dt_s);
+  void classify_feet(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_WB_B, const FeetKinematics& feet,
+                     double dt_s);
   Eigen::Vector3d kinematic_velocity(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_WB_B,
                                      const FootKinematics& f) const;
-  void predict(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& f_B, double dt_s);
+  void predict(const Eigen::Matrix3d& R_WB, double dt_s);
   void correct(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_WB_B, const FeetKinematics& feet);
   StateMatrix initial_covariance() const;
 
