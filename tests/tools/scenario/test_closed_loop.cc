@@ -134,6 +134,21 @@ TEST(ClosedLoop, PaperCaseBForwardPushHydraulicKalmanFilter) {
   EXPECT_LE(*push_x.recovery_s, 3.0);
 }
 
+// The push-robust alternative tuning (config/controller/hydraulic_push_robust.yaml): all three
+// pushes of case B survived with no fall (seeds 1-3); it walks at ~0.3 m/s, so the commanded
+// 1 m/s is not regained and recovery is not asserted.
+TEST(ClosedLoop, PaperCaseBAllPushesSurvivedPushRobustSettings) {
+  const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_b.yaml"));
+  SilOptions o = options();
+  o.controller = controller::load_controller_settings(test::source_path("config/controller/hydraulic_push_robust.yaml"));
+  const SilResult r = run_sil(sc, o);
+  EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  ASSERT_EQ(r.metrics.disturbances.size(), 3u);
+  for (const DisturbanceOutcome& d : r.metrics.disturbances)
+    EXPECT_TRUE(d.survived) << "push of " << d.disturbance.impulse_Ns() << " N s at " << d.disturbance.t0_s << " s";
+  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);  // measured 0.751
+}
+
 // Lockstep runs are deterministic: the same scenario twice gives bit-identical
 // ground truth (STYLE.md 10).
 TEST(ClosedLoop, LockstepRunIsBitIdenticalWhenRepeated) {
