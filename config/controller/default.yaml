@@ -230,5 +230,7 @@ contact_force:
   contact_off_N: 40
   # s, first-order low-pass on f_c before the flag; 0: off
   filter_time_constant_s: 0
+  # 1/s, bandwidth of the leg momentum observer (inertia-compensated estimate); 0: quasi-static
+  momentum_observer_gain_per_s: 0
   # s, larger or non-positive dt is bad input
   max_dt_s: 0.1

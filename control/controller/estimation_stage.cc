@@ -14,6 +14,10 @@ EstimationStage::EstimationStage(const model::Model& model, const robot::RobotCo
       estimator_(settings.estimator),
       contact_{estimation::ContactForceEstimator(settings.contact_force),
                estimation::ContactForceEstimator(settings.contact_force)},
+      use_observer_(settings.contact_force.momentum_observer_gain_per_s > 0.0),
+      // (the gain is validated with contact_force; 1/s stands in when the observer is off)
+      observer_{estimation::LegMomentumObserver(model.nv, use_observer_ ? settings.contact_force.momentum_observer_gain_per_s : 1.0),
+                estimation::LegMomentumObserver(model.nv, use_observer_ ? settings.contact_force.momentum_observer_gain_per_s : 1.0)},
       touchdown_clearance_m_(settings.touchdown_clearance_m) {
   if (model.n_a != kNumJoints)
     throw std::invalid_argument(model.source + ": controller model must have 8 joints (ankles locked), has " +
@@ -44,11 +48,14 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
   q_.tail(kNumJoints) = s.q_rad;
   u_.setZero();
   u_.head<3>() = b.w_WB_W;
+  // The observer's momentum M_a u couples the leg to the base's linear velocity too.
+  if (use_observer_) u_.segment<3>(3) = b.v_WB_W;
   u_.tail(kNumJoints) = s.qd_rad_s;
-  // Only kinematics and h are used here (Jacobians, p_BF, the leg's bias torques):
-  // the mass matrix and CoM of compute_all are not needed at the servo rate.
+  // Kinematics and h (Jacobians, p_BF, the leg's bias torques), and the mass matrix for the
+  // momentum observer; the CoM of compute_all is not needed at the servo rate.
   model::forward_kinematics(model_, data_, q_, u_);
   model::nonlinear_effects(model_, data_);
+  if (use_observer_) model::crba(model_, data_);
 
   const Eigen::Matrix3d R_BW = b.R_WB.transpose();
   for (int f = 0; f < kNumFeet; ++f) {
@@ -58,11 +65,15 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
     // Joint-rate part only (J_a qdot_a), as the filter expects.
     feet[f].v_BF_B = R_BW * (Jc_.bottomRows<3>().rightCols<kNumJoints>() * s.qd_rad_s);
 
-    // Contact wrench from the leg's measured torques: J_ca' f = h_a - tau (quasi-static).
+    // Contact wrench from the leg's measured torques: J_ca' f = M_a udot + h_a - tau, with
+    // M_a udot from the momentum observer (residual r = J_ca' f: tau_model = tau + r), or
+    // quasi-static (M_a udot = 0).
     const int j0 = 4 * f;
     const Eigen::Matrix4d J_ca_T = Jc_.block<4, 4>(0, 6 + j0).transpose();
     const Eigen::Vector4d tau_meas = state_.tau_meas_Nm.segment<4>(j0);
-    const Eigen::Vector4d tau_model = data_.h.segment<4>(6 + j0);
+    Eigen::Vector4d tau_model = data_.h.segment<4>(6 + j0);
+    if (use_observer_)
+      tau_model = tau_meas + observer_[f].update(data_.M.middleRows(6 + j0, 4), u_, tau_model, tau_meas, dt_s);
     const estimation::ContactForceEstimate& c = contact_[f].update(J_ca_T, tau_meas, tau_model, dt_s);
     state_.f_c_est[f] = c.f_c;
     feet[f].stance_probability = c.probability;
@@ -83,6 +94,7 @@ void EstimationStage::reset(const SensorFrame& s, double base_height_m) {
   estimation::ImuSample imu = s.imu;
   estimator_.update(imu, feet, 1e-3);  // initialises the orientation from the IMU
   for (auto& c : contact_) c.reset();
+  for (auto& o : observer_) o.reset();
   update(s, 1e-3, {1.0, 1.0});
   kinematics(s, feet, 1e-3);
   for (auto& f : feet) f.stance_probability = 1.0;

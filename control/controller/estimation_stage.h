@@ -9,6 +9,7 @@
 #include "control/controller/controller_settings.h"
 #include "control/controller/stage_types.h"
 #include "control/estimation/contact_force_estimator.h"
+#include "control/estimation/momentum_observer.h"
 #include "control/estimation/state_estimator.h"
 #include "control/model/data.h"
 #include "control/model/model.h"
@@ -47,6 +48,9 @@ class EstimationStage {
   model::Data data_;
   estimation::StateEstimator estimator_;
   std::array<estimation::ContactForceEstimator, kNumFeet> contact_;
+  // Inertia-compensated tau_model (settings.contact_force.momentum_observer_gain_per_s > 0).
+  bool use_observer_ = false;
+  std::array<estimation::LegMomentumObserver, kNumFeet> observer_;
   double touchdown_clearance_m_;
   std::array<double, kNumFeet> stance_trust_{1.0, 1.0};
   std::array<int, kNumFeet> frame_{};

@@ -280,6 +280,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "N, f_z at or below which the contact flag turns off, < contact_on_N"),
       field("contact_force.filter_time_constant_s", c.filter_time_constant_s, kNonNegative,
             "s, first-order low-pass on f_c before the flag; 0: off"),
+      field("contact_force.momentum_observer_gain_per_s", c.momentum_observer_gain_per_s, closed(0, 1000),
+            "1/s, bandwidth of the leg momentum observer (inertia-compensated estimate); 0: quasi-static"),
       field("contact_force.max_dt_s", c.max_dt_s, kPositive, "s, larger or non-positive dt is bad input"),
   };
 }

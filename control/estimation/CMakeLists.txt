@@ -6,6 +6,7 @@ add_library(strider_estimation STATIC
   contact_force_estimator.cc
   estimator_status.cc
   leg_kinematics_adapter.cc
+  momentum_observer.cc
   orientation_filter.cc
   state_estimator.cc)
 target_include_directories(strider_estimation PUBLIC ${STRIDER_INCLUDE_ROOT})

@@ -23,6 +23,9 @@ void validate(const ContactForceSettings& s) {
           "a finite number < contact_on_N");
   require(std::isfinite(s.filter_time_constant_s) && s.filter_time_constant_s >= 0.0, "filter_time_constant_s",
           "a finite number >= 0");
+  require(std::isfinite(s.momentum_observer_gain_per_s) && s.momentum_observer_gain_per_s >= 0.0 &&
+              s.momentum_observer_gain_per_s <= 1000.0,
+          "momentum_observer_gain_per_s", "a number in [0, 1000] 1/s");
   require(std::isfinite(s.max_dt_s) && s.max_dt_s > 0.0, "max_dt_s", "a finite number > 0");
 }
 

@@ -5,7 +5,8 @@
 // with f_c = [tau_yaw, f_x, f_y, f_z] (eq. 9, exerted by the ground on the foot,
 // world-aligned) and J_ca' the 4 x 4 block of J_c' for the leg's four actuated
 // joints. The caller supplies tau_model = M_a udot + h_a (quasi-static: the
-// gravity torques only). Solved by a damped (Tikhonov) pseudo-inverse through the
+// gravity and velocity torques h_a only; or tau_meas + the residual of a
+// LegMomentumObserver, which includes the inertia: momentum_observer_gain_per_s). Solved by a damped (Tikhonov) pseudo-inverse through the
 // SVD so a near-singular leg (stretched knee) gives a bounded estimate.
 // Lifecycle: construct (validates settings, may throw), update() per servo tick:
 // real-time safe (fixed-size 4 x 4 SVD, no allocation, no throw).
@@ -23,6 +24,9 @@ struct ContactForceSettings {
   double contact_on_N = 80.0;      ///< f_z at or above which the flag turns on (~18 % of body weight), N
   double contact_off_N = 40.0;     ///< f_z at or below which the flag turns off, N; < contact_on_N
   double filter_time_constant_s = 0.0;  ///< first-order low-pass on f_c before the flag, s; 0: off
+  /// Bandwidth K of the leg momentum observer that supplies M_a udot (1/s), in [0, 1000]; 0: off,
+  /// the quasi-static tau_model = h_a. Used by the caller (controller::EstimationStage).
+  double momentum_observer_gain_per_s = 0.0;
   double max_dt_s = 0.1;           ///< larger or non-positive dt is rejected as bad input, s
 };
 

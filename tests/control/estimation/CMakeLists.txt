@@ -8,5 +8,6 @@ strider_add_test(NAME test_estimation
     test_contact_force_estimator.cc
     test_state_estimator.cc
     test_leg_kinematics_adapter.cc
+    test_momentum_observer.cc
   LIBS strider_estimation
   LABELS unit estimation)

@@ -4,7 +4,7 @@
 #include "control/estimation/leg_kinematics_adapter.h"
 #include "control/model/algorithms.h"
 #include "tests/support/alloc_counter.h"
-#include "tests/support/test_paths.h"
+#include "controller_model.h"
 #include "expect_invalid_setting.h"
 
 #include <gtest/gtest.h>
@@ -13,11 +13,6 @@
 
 namespace strider::estimation::test {
 namespace {
-
-model::Model load_controller_model() {
-  return model::load_model(strider::test::source_path("config/robot/strider.urdf"),
-                           model::ModelOptions{{"l_ankle_pitch", "r_ankle_pitch"}});
-}
 
 struct Pose {
   Eigen::Vector3d p_WB;
