@@ -34,6 +34,7 @@ SPACE = {
     "swing.replan_freeze_phase": (0.5, 0.95, False),
     "thoc.kp_swing_xyz": (200.0, 1500.0, True),
     "thoc.swing_damping_ratio": (0.5, 1.2, False),
+    "thoc.kp_swing_z_ratio": (0.7, 5.0, True),
     "thoc.kp_posture_rp": (20.0, 150.0, True),
     "thoc.kp_posture_yaw": (20.0, 150.0, True),
     "thoc.posture_damping_ratio": (0.3, 1.0, False),
@@ -43,6 +44,8 @@ SPACE = {
     "foot_placement.k_integral": (0.0, 0.15, False),
     "gait.swing_duration_s": (0.18, 0.25, False),
     "gait.contact_on_N": (40.0, 120.0, False),
+    "gait.early_touchdown_phase": (0.5, 0.9, False),
+    "contact_force.momentum_observer_gain_per_s": (20.0, 300.0, True),
     "stance_trust.ramp_in_s": (0.01, 0.08, False),
     "stance_trust.ramp_out_s": (0.01, 0.08, False),
     "estimator.base.kin_velocity_sigma_mps": (0.02, 0.2, True),
@@ -52,18 +55,24 @@ SPACE = {
 }
 
 # (scenario file, duration s, kind): kind "walk" scores tracked speed, "push" the pushes.
-SUITE = [
-    ("config/scenarios/stand.yaml", 6.0, "stand"),
-    ("config/scenarios/walk_1mps.yaml", 8.0, "walk"),
-    ("config/scenarios/paper_case_a_short.yaml", 12.0, "walk"),
-    ("config/scenarios/paper_case_b.yaml", 12.0, "push"),
-]
+# "regression": the closed-loop tests' scenarios; "paper": those and the full case A.
+SUITES = {
+    "regression": [
+        ("config/scenarios/stand.yaml", 6.0, "stand"),
+        ("config/scenarios/walk_1mps.yaml", 8.0, "walk"),
+        ("config/scenarios/paper_case_a_short.yaml", 12.0, "walk"),
+        ("config/scenarios/paper_case_b.yaml", 12.0, "push"),
+    ],
+}
+SUITES["paper"] = SUITES["regression"] + [("config/scenarios/paper_case_a.yaml", 20.0, "walk")]
 
 
 def settings_yaml(p):
     """The candidate as controller settings YAML (flow style; every value explicit)."""
     ks, zs = p["thoc.kp_swing_xyz"], p["thoc.swing_damping_ratio"]
     kds = 2.0 * zs * math.sqrt(ks)
+    kz = ks * p["thoc.kp_swing_z_ratio"]
+    kdz = 2.0 * zs * math.sqrt(kz)
     kp_rp, kp_y, zp = p["thoc.kp_posture_rp"], p["thoc.kp_posture_yaw"], p["thoc.posture_damping_ratio"]
     kph, zh = p["thoc.kp_height"], p["thoc.height_damping_ratio"]
     t_sw = p["gait.swing_duration_s"]
@@ -72,7 +81,8 @@ def settings_yaml(p):
         f"touchdown_clearance_m: {p['touchdown_clearance_m']!r}",
         f"mpc: {{mu: {p['mu']!r}}}",
         f"gait: {{swing_duration_s: {t_sw!r}, stance_duration_s: {t_sw!r}, "
-        f"contact_on_N: {p['gait.contact_on_N']!r}, contact_off_N: {0.5 * p['gait.contact_on_N']!r}}}",
+        f"contact_on_N: {p['gait.contact_on_N']!r}, contact_off_N: {0.5 * p['gait.contact_on_N']!r}, "
+        f"early_touchdown_phase: {p['gait.early_touchdown_phase']!r}}}",
         f"foot_placement: {{k_raibert_s: {p['foot_placement.k_raibert_s']!r}, "
         f"k_integral: {p['foot_placement.k_integral']!r}}}",
         f"swing: {{step_height_m: {p['swing.step_height_m']!r}, "
@@ -85,9 +95,10 @@ def settings_yaml(p):
         f"  kd_posture: [{2 * zp * math.sqrt(kp_rp)!r}, {2 * zp * math.sqrt(kp_rp)!r}, {2 * zp * math.sqrt(kp_y)!r}]",
         f"  kp_height: {kph!r}",
         f"  kd_height: {2 * zh * math.sqrt(kph)!r}",
-        f"  kp_swing: [{ks!r}, {ks!r}, {ks!r}, {ks / 3!r}]",
-        f"  kd_swing: [{kds!r}, {kds!r}, {kds!r}, {kds / math.sqrt(3)!r}]",
+        f"  kp_swing: [{ks!r}, {ks!r}, {kz!r}, {ks / 3!r}]",
+        f"  kd_swing: [{kds!r}, {kds!r}, {kdz!r}, {kds / math.sqrt(3)!r}]",
         f"estimator: {{base: {{kin_velocity_sigma_mps: {p['estimator.base.kin_velocity_sigma_mps']!r}}}}}",
+        f"contact_force: {{momentum_observer_gain_per_s: {p['contact_force.momentum_observer_gain_per_s']!r}}}",
     ]
     return "\n".join(lines) + "\n"
 
@@ -154,6 +165,8 @@ def main():
     ap.add_argument("--out", required=True, help="output directory")
     ap.add_argument("--candidates", type=int, default=100)
     ap.add_argument("--seeds", default="1,2", help="plant sensor seeds, comma separated")
+    ap.add_argument("--suite", choices=sorted(SUITES), default="regression",
+                    help="scenarios scored: regression (the closed-loop tests') or paper (and the full case A)")
     ap.add_argument("--center", help="JSON file with a candidate's parameters (best.json, default_center.json)")
     ap.add_argument("--uniform-share", type=float, default=0.3, help="share of candidates drawn uniformly")
     ap.add_argument("--jobs", type=int, default=2)
@@ -163,8 +176,11 @@ def main():
     for sub in ("cfg", "runs", "scenarios"):
         os.makedirs(os.path.join(args.out, sub), exist_ok=True)
     scenarios = [(scenario_with_seed(src, int(s), os.path.join(args.out, "scenarios")), dur, kind)
-                 for src, dur, kind in SUITE for s in args.seeds.split(",")]
+                 for src, dur, kind in SUITES[args.suite] for s in args.seeds.split(",")]
     centre = json.load(open(args.center)) if args.center else None
+    if centre is not None and set(centre) != set(SPACE):
+        sys.exit(f"{args.center}: expected exactly the parameters {sorted(SPACE)}; "
+                 f"missing {sorted(set(SPACE) - set(centre))}, unknown {sorted(set(centre) - set(SPACE))}")
     rng = random.Random(args.rng_seed)
     jobs = []
     for i in range(args.candidates):
