@@ -76,6 +76,9 @@ struct ControllerSettings {
   double max_yaw_lead_rad = 1.0;   ///< desired yaw kept within this of the estimate (anti wind-up)
   double min_step_width_m = 0.08;   ///< lateral distance kept between the feet (heading frame)
   double touchdown_clearance_m = 0.02606276185751543;  ///< swing contact accepted only this close to the stance foot's height
+  /// m, a swing foot whose contact point is at most this far above the stance foot's counts as
+  /// touched down (kinematic contact evidence, with the force estimate); < 0: off
+  double ground_contact_clearance_m = -1.0;
   bool foot_placement_predict_touchdown = true;  ///< eq. 17 at the base position predicted for touchdown
   double walk_start_s = 0.05;      ///< stand (double support) this long after reset before stepping
   mpc::MpcSettings mpc;

@@ -1,5 +1,6 @@
 #include "control/controller/estimation_stage.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "control/model/algorithms.h"
@@ -18,7 +19,10 @@ EstimationStage::EstimationStage(const model::Model& model, const robot::RobotCo
       // (the gain is validated with contact_force; 1/s stands in when the observer is off)
       observer_{estimation::LegMomentumObserver(model.nv, use_observer_ ? settings.contact_force.momentum_observer_gain_per_s : 1.0),
                 estimation::LegMomentumObserver(model.nv, use_observer_ ? settings.contact_force.momentum_observer_gain_per_s : 1.0)},
-      touchdown_clearance_m_(settings.touchdown_clearance_m) {
+      touchdown_clearance_m_(settings.touchdown_clearance_m),
+      sole_height_m_(settings.sole_height_m),
+      l_toe_m_(settings.mpc.l_toe_m),
+      l_heel_m_(settings.mpc.l_heel_m) {
   if (model.n_a != kNumJoints)
     throw std::invalid_argument(model.source + ": controller model must have 8 joints (ankles locked), has " +
                                 std::to_string(model.n_a));
@@ -60,8 +64,15 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
   const Eigen::Matrix3d R_BW = b.R_WB.transpose();
   for (int f = 0; f < kNumFeet; ++f) {
     model::contact_jacobian(model_, data_, frame_[f], Jc_);
-    const Eigen::Vector3d p_BF_W = model::frame_pose(model_, data_, frame_[f]).translation();
+    const Eigen::Isometry3d X_BF = model::frame_pose(model_, data_, frame_[f]);  // W-aligned
+    const Eigen::Vector3d p_BF_W = X_BF.translation();
     feet[f].p_BF_B = R_BW * p_BF_W;
+    // The foot's toe and heel with the measured (passive) ankle angle: the frame is oriented
+    // like the foot at zero ankle angle, and the ankle turns the foot about its y axis.
+    const Eigen::Matrix3d R_WFoot = X_BF.linear() * Eigen::AngleAxisd(s.ankle_q_rad[f], Eigen::Vector3d::UnitY());
+    const double z_toe = (R_WFoot * Eigen::Vector3d(l_toe_m_, 0.0, -sole_height_m_)).z();
+    const double z_heel = (R_WFoot * Eigen::Vector3d(-l_heel_m_, 0.0, -sole_height_m_)).z();
+    z_sole_low_B_m_[f] = p_BF_W.z() + std::min(z_toe, z_heel);
     // Joint-rate part only (J_a qdot_a), as the filter expects.
     feet[f].v_BF_B = R_BW * (Jc_.bottomRows<3>().rightCols<kNumJoints>() * s.qd_rad_s);
 
@@ -82,9 +93,10 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
   // filter takes stance from the gait (contact state driven by the force estimate,
   // with hysteresis and a kinematic touchdown gate, weighted by the stance timing:
   // gait/stance_ramp.h), and a foot clearly above the other one is never in stance.
-  const double z0 = (b.R_WB * feet[0].p_BF_B).z(), z1 = (b.R_WB * feet[1].p_BF_B).z();
+  // Heights compare the lower of each foot's toe and heel (a heel-first landing has the ankle
+  // several cm up while the heel is down).
   for (int f = 0; f < kNumFeet; ++f) {
-    const double above = f == 0 ? z0 - z1 : z1 - z0;
+    const double above = z_sole_low_B_m_[f] - z_sole_low_B_m_[1 - f];
     feet[f].stance_probability = above <= touchdown_clearance_m_ ? stance_trust_[f] : 0.0;
   }
 }
@@ -125,6 +137,7 @@ const EstimatedState& EstimationStage::update(const SensorFrame& s, double dt_s,
   for (int f = 0; f < kNumFeet; ++f) {
     const Eigen::Vector3d p_BF_W = state_.base.R_WB * feet[f].p_BF_B;
     state_.p_WA[f] = state_.base.p_WB + p_BF_W;
+    state_.z_sole_low_W_m[f] = state_.base.p_WB.z() + z_sole_low_B_m_[f];
     state_.v_WB_kin_W[f] = -(state_.base.w_WB_W.cross(p_BF_W) + state_.base.R_WB * feet[f].v_BF_B);
   }
   state_.valid = state_.base.valid;

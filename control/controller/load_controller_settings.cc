@@ -126,6 +126,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "m, lateral distance kept between the feet in the heading frame (foothold clamp after eq. 17)"),
       field("touchdown_clearance_m", s.touchdown_clearance_m, kNonNegative,
             "m, swing contact accepted only this close to the stance foot's height"),
+      field("ground_contact_clearance_m", s.ground_contact_clearance_m, closed(-1, 0.1),
+            "m, a swing foot this close to the stance foot's height is touched down (kinematic evidence); < 0: off"),
       field("foot_placement_predict_touchdown", s.foot_placement_predict_touchdown,
             "eq. 17 at the base position predicted for the touchdown (p + v t_left); false: the present one (paper)"),
       field("walk_start_s", s.walk_start_s, kNonNegative, "s, double support after reset before the first step"),

@@ -36,7 +36,12 @@ const ActuatorCommand& ServoStage::update(const TorqueCommand& torque, const Sen
       continue;
     }
     const double pitch_W = est.base.rpy_rad.y() + s.q_rad[4 * f + 2] + s.q_rad[4 * f + 3] + s.ankle_q_rad[f];
-    const double tau = -a.kp_Nm_per_rad * pitch_W - a.kd_Nm_s_per_rad * s.ankle_qd_rad_s[f];
+    // Damping on the same chain's rate (the foot's pitch rate in W), not on the ankle's own rate:
+    // that one is what keeps the foot level while the shank swings (about -10 rad/s in a fast
+    // step), and damping it tilted the swing foot by kd / kp times the shank rate (~0.25 rad).
+    const double pitch_rate_W =
+        est.base.w_WB_B.y() + s.qd_rad_s[4 * f + 2] + s.qd_rad_s[4 * f + 3] + s.ankle_qd_rad_s[f];
+    const double tau = -a.kp_Nm_per_rad * pitch_W - a.kd_Nm_s_per_rad * pitch_rate_W;
     out_.ankle_tau_Nm[f] = std::clamp(tau, -a.max_torque_Nm, a.max_torque_Nm);
   }
   return out_;

@@ -50,6 +50,7 @@ struct EstimatedState {
   std::array<double, kNumFeet> ankle_q_rad{}, ankle_qd_rad_s{};
   std::array<Eigen::Vector4d, kNumFeet> f_c_est{};         ///< [tau_yaw, f_x, f_y, f_z], W
   std::array<Eigen::Vector3d, kNumFeet> p_WA{};            ///< contact (ankle) points from kinematics, W
+  std::array<double, kNumFeet> z_sole_low_W_m{};           ///< W height of the lower of the foot's toe and heel (measured ankle angle)
   std::array<Eigen::Vector3d, kNumFeet> v_WB_kin_W{};      ///< base velocity if foot f were fixed: -(w x p_BF + R v_BF), W
   bool valid = false;
 };

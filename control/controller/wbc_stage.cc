@@ -58,13 +58,17 @@ const TorqueCommand& WbcStage::update(const EstimatedState& est, const MpcPlan& 
   gait_.set_mode(cmd.mode == Mode::kWalk ? gait::GaitMode::kWalk : gait::GaitMode::kStand);
   // A swing foot's force estimate (quasi-static, eq. 10) also sees the leg's own
   // inertia; it only counts as contact once the foot is near the stance plane.
+  // A swing foot down at the stance foot's height (within ground_contact_clearance_m) is on the
+  // ground whatever its force estimate says (the target is touchdown_depth_m below that plane).
   std::array<double, kNumFeet> fz = {est.f_c_est[0][3], est.f_c_est[1][3]};
+  std::array<bool, kNumFeet> at_ground = {false, false};
   for (int f = 0; f < kNumFeet; ++f) {
     const bool swinging = gait_.state().legs[f].phase == gait::LegPhase::kSwing;
-    const double clearance = est.p_WA[f].z() - est.p_WA[1 - f].z();
+    const double clearance = est.z_sole_low_W_m[f] - est.z_sole_low_W_m[1 - f];  // toe or heel, whichever is lower
     if (swinging && clearance > settings_.touchdown_clearance_m) fz[f] = 0.0;
+    at_ground[f] = swinging && clearance <= settings_.ground_contact_clearance_m;
   }
-  const gait::GaitState& g = gait_.update(dt_s, fz);
+  const gait::GaitState& g = gait_.update(dt_s, fz, at_ground);
 
   // Swing trajectories: start at lift-off, follow the planner's foothold.
   for (int f = 0; f < kNumFeet; ++f) {

@@ -59,15 +59,17 @@ void GaitScheduler::touch_down(int leg, std::uint8_t event) {
   state_.events[leg] |= event;
 }
 
-const GaitState& GaitScheduler::update(double dt_s, const std::array<double, kNumFeet>& fz_est_N) {
+const GaitState& GaitScheduler::update(double dt_s, const std::array<double, kNumFeet>& fz_est_N,
+                                       const std::array<bool, kNumFeet>& at_ground) {
   state_.events = {};
   state_.mode = requested_mode_;
   const double T_sw = settings_.swing_duration_s;
 
-  // 1. Contact detection with hysteresis on the estimated normal force.
+  // 1. Contact detection with hysteresis on the estimated normal force, or from kinematics.
   for (int i = 0; i < kNumFeet; ++i) {
     LegState& l = state_.legs[i];
     l.contact = l.contact ? fz_est_N[i] > settings_.contact_off_N : fz_est_N[i] > settings_.contact_on_N;
+    l.contact = l.contact || at_ground[i];
     l.time_in_phase_s += dt_s;
   }
 

@@ -59,9 +59,11 @@ class GaitScheduler {
   /// Request walking (stepping) or standing; takes effect at the next update. Real-time safe.
   void set_mode(GaitMode mode) { requested_mode_ = mode; }
 
-  /// Advance by dt_s with the estimated normal force of each foot (N, left/right).
-  /// Real-time safe. Returns the new state (also state()).
-  const GaitState& update(double dt_s, const std::array<double, kNumFeet>& fz_est_N);
+  /// Advance by dt_s with the estimated normal force of each foot (N, left/right) and, optionally,
+  /// kinematic contact evidence (a foot that has reached the ground plane counts as in contact
+  /// whatever its force estimate). Real-time safe. Returns the new state (also state()).
+  const GaitState& update(double dt_s, const std::array<double, kNumFeet>& fz_est_N,
+                          const std::array<bool, kNumFeet>& at_ground = {false, false});
 
   /// Nominal contact prediction from the current state over n_steps of dt_s (<= kMaxHorizonSteps):
   /// step 0 is the current state, later steps follow the nominal timing. Real-time safe.

@@ -162,6 +162,7 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
         row.f_mpc[i] = ctrl.plan().f_mpc[i];
         row.f_total[i] = ctrl.torque().f_total[i];
         row.tau_Nm[i] = ctrl.torque().tau_Nm[i];
+        row.tau_meas_Nm[i] = est.tau_meas_Nm[i];
       }
       row.stance = ctrl.torque().stance;
       row.fz_est_N = {est.f_c_est[0][3], est.f_c_est[1][3]};
@@ -257,7 +258,9 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
          "tau_r_knee,stance_l,stance_r,fz_est_l_N,fz_est_r_N,"
          "ankle_x_l,ankle_y_l,ankle_z_l,ankle_x_r,ankle_y_r,ankle_z_r,hold_x_l,hold_y_l,hold_z_l,hold_x_r,hold_y_r,hold_z_r,"
          "res_l1,res_l2,res_l3,res_l4,res_l5,res_l6,sw_x_l,sw_y_l,sw_z_l,sw_x_r,sw_y_r,sw_z_r,"
-         "vkin_x_l,vkin_y_l,vkin_z_l,vkin_x_r,vkin_y_r,vkin_z_r,fz_toe_l,fz_toe_r,fz_heel_l,fz_heel_r\n";
+         "vkin_x_l,vkin_y_l,vkin_z_l,vkin_x_r,vkin_y_r,vkin_z_r,fz_toe_l,fz_toe_r,fz_heel_l,fz_heel_r,"
+         "taum_l_hip_yaw,taum_l_hip_roll,taum_l_hip_pitch,taum_l_knee,taum_r_hip_yaw,taum_r_hip_roll,"
+         "taum_r_hip_pitch,taum_r_knee\n";
   char buf[64];
   auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, "%.6g,", v);
@@ -299,6 +302,10 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
         std::snprintf(buf, sizeof buf, ",%.6g", (*v)[f]);
         out << buf;
       }
+    for (double v : r.tau_meas_Nm) {
+      std::snprintf(buf, sizeof buf, ",%.6g", v);
+      out << buf;
+    }
     out << '\n';
   }
   if (!out) throw std::runtime_error(path + ": write failed");

@@ -52,6 +52,7 @@ SPACE = {
     "min_step_width_m": (0.08, 0.2, False),
     "mu": (0.3, 0.5, False),
     "touchdown_clearance_m": (0.02, 0.06, False),
+    "ground_contact_clearance_m": (-0.005, 0.012, False),  # < 0: off
 }
 
 # (scenario file, duration s, kind): kind "walk" scores tracked speed, "push" the pushes.
@@ -79,6 +80,7 @@ def settings_yaml(p):
     lines = [
         f"min_step_width_m: {p['min_step_width_m']!r}",
         f"touchdown_clearance_m: {p['touchdown_clearance_m']!r}",
+        f"ground_contact_clearance_m: {p['ground_contact_clearance_m']!r}",
         f"mpc: {{mu: {p['mu']!r}}}",
         f"gait: {{swing_duration_s: {t_sw!r}, stance_duration_s: {t_sw!r}, "
         f"contact_on_N: {p['gait.contact_on_N']!r}, contact_off_N: {0.5 * p['gait.contact_on_N']!r}, "

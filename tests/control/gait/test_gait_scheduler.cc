@@ -91,6 +91,31 @@ TEST(GaitScheduler, ContactBeforeTheEarlyPhaseIsAScuffAndIgnored) {
   EXPECT_NEAR(ev[1].t - ev[0].t, 0.5 * 0.25, kDt + 1e-9);
 }
 
+TEST(GaitScheduler, KinematicGroundEvidenceCountsAsContactFromTheEarlyPhase) {
+  // No force on the swing foot at all (a light heel landing the estimate misses), but the
+  // kinematics say the foot is down from 0.15 s after lift-off: touchdown at m = 0.6.
+  GaitScheduler g(GaitSettings{});
+  g.set_mode(GaitMode::kWalk);
+  g.update(kDt, {kLoad, kLoad});  // left lifts off
+  ASSERT_EQ(g.state().swing_leg, kLeft);
+  double t_down = -1.0;  // time after lift-off of the touchdown
+  for (int k = 1; k * kDt <= 0.25 && t_down < 0; ++k) {
+    const bool down = k * kDt >= 0.15 - 1e-12;
+    const GaitState& st = g.update(kDt, {kAir, kLoad}, {down, false});
+    if (st.events[kLeft] & kEventTouchdownEarly) t_down = k * kDt;
+  }
+  EXPECT_NEAR(t_down, 0.15, 1e-9);
+  EXPECT_EQ(g.state().swing_leg, kRight);  // handed over at once
+  // Evidence before the early phase is a scuff, as a force reading would be.
+  GaitScheduler g2(GaitSettings{});
+  g2.set_mode(GaitMode::kWalk);
+  g2.update(kDt, {kLoad, kLoad});
+  for (int k = 0; k < 50; ++k) g2.update(kDt, {kAir, kLoad}, {true, false});  // 0.1 s, m = 0.4
+  EXPECT_EQ(g2.state().swing_leg, kLeft);
+  g2.update(kDt, {kAir, kLoad}, {false, false});
+  EXPECT_EQ(g2.state().swing_leg, kLeft);
+}
+
 TEST(GaitScheduler, LateTouchdownExtendsThenAcceptsLateContact) {
   GaitSettings s;
   GaitScheduler g(s);

@@ -1,0 +1,61 @@
+// The servo stage's foot-pitch motors: level in swing with damping on the foot's pitch rate in
+// the world, limp in stance. Checked against the law written out by hand from the sagittal chain.
+#include "control/controller/servo_stage.h"
+#include "control/robot/load_robot_config.h"
+#include "tests/support/test_paths.h"
+
+#include <gtest/gtest.h>
+
+namespace strider::controller {
+namespace {
+
+struct Fixture {
+  robot::RobotConfig robot = robot::load_robot_config(strider::test::source_path("config/robot/strider.yaml"));
+  ControllerSettings settings;
+  SensorFrame s;
+  EstimatedState est;
+  TorqueCommand torque;
+  Fixture() {
+    torque.valid = true;
+    torque.stance = {false, true};  // left swings
+  }
+};
+
+TEST(ServoStage, SwingFootHeldLevelWithDampingOnItsWorldPitchRate) {
+  Fixture x;
+  ServoStage servo(x.robot, x.settings);
+  // The shank swings forward at -10 rad/s (hip pitch + knee) and the ankle counter-rotates at
+  // +10 rad/s: the foot stays level and still in W, so the motor must not resist the ankle.
+  x.s.q_rad[2] = -0.4;  // left hip pitch
+  x.s.q_rad[3] = 0.6;   // left knee
+  x.s.ankle_q_rad[0] = -0.2;
+  x.s.qd_rad_s[2] = -6.0;
+  x.s.qd_rad_s[3] = -4.0;
+  x.s.ankle_qd_rad_s[0] = 10.0;
+  const ActuatorCommand& a = servo.update(x.torque, x.s, x.est, 1e-3);
+  EXPECT_NEAR(a.ankle_tau_Nm[0], 0.0, 1e-12);
+  // Tilted toe-down by 0.1 rad and turning at 2 rad/s in W (base pitch rate included).
+  x.est.base.rpy_rad.y() = 0.05;
+  x.est.base.w_WB_B.y() = 0.5;
+  x.s.ankle_q_rad[0] = -0.15;
+  x.s.ankle_qd_rad_s[0] = 11.5;
+  const AnkleMotorSettings& m = x.settings.ankle;
+  const double expected = -m.kp_Nm_per_rad * 0.1 - m.kd_Nm_s_per_rad * 2.0;
+  ASSERT_LT(std::abs(expected), m.max_torque_Nm);
+  EXPECT_NEAR(servo.update(x.torque, x.s, x.est, 1e-3).ankle_tau_Nm[0], expected, 1e-12);
+  // Saturation at the motor limit.
+  x.s.ankle_q_rad[0] = 2.0;
+  EXPECT_DOUBLE_EQ(servo.update(x.torque, x.s, x.est, 1e-3).ankle_tau_Nm[0], -m.max_torque_Nm);
+}
+
+TEST(ServoStage, StanceFootIsLimp) {
+  Fixture x;
+  x.settings.ankle.stance_damping_Nm_s_per_rad = 0.3;
+  ServoStage servo(x.robot, x.settings);
+  x.s.ankle_q_rad[1] = 0.4;  // right foot in stance, pitched: no stiffness
+  x.s.ankle_qd_rad_s[1] = 2.0;
+  EXPECT_NEAR(servo.update(x.torque, x.s, x.est, 1e-3).ankle_tau_Nm[1], -0.6, 1e-12);
+}
+
+}  // namespace
+}  // namespace strider::controller
