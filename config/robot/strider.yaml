@@ -115,4 +115,5 @@ servo_law:
   ki_per_s: 20.0                 # integral zero at ki/kp = 170 rad/s
   integrator_limit: 0.2
   flow_compensation: 1.0
+  friction_compensation: 0.0     # fraction of the seal friction (actuators above) added to the force set-point; 0: off (SIL: the tuned gains rely on the friction's damping)
   spool_limit: 1.0

@@ -79,6 +79,10 @@ struct ControllerSettings {
   /// m, a swing foot whose contact point is at most this far above the stance foot's counts as
   /// touched down (kinematic contact evidence, with the force estimate); < 0: off
   double ground_contact_clearance_m = -1.0;
+  /// The filter's stance weight of a foot is also scaled by its force-based contact probability
+  /// (contact_force.contact_off_N..contact_on_N -> 0..1): a "stance" foot carrying no load is no
+  /// velocity reference. Meant with the momentum observer (a quasi-static estimate is unreliable).
+  bool stance_trust_from_contact_force = false;
   bool foot_placement_predict_touchdown = true;  ///< eq. 17 at the base position predicted for touchdown
   double walk_start_s = 0.05;      ///< stand (double support) this long after reset before stepping
   mpc::MpcSettings mpc;

@@ -20,6 +20,7 @@ EstimationStage::EstimationStage(const model::Model& model, const robot::RobotCo
       observer_{estimation::LegMomentumObserver(model.nv, use_observer_ ? settings.contact_force.momentum_observer_gain_per_s : 1.0),
                 estimation::LegMomentumObserver(model.nv, use_observer_ ? settings.contact_force.momentum_observer_gain_per_s : 1.0)},
       touchdown_clearance_m_(settings.touchdown_clearance_m),
+      stance_trust_from_contact_force_(settings.stance_trust_from_contact_force),
       sole_height_m_(settings.sole_height_m),
       l_toe_m_(settings.mpc.l_toe_m),
       l_heel_m_(settings.mpc.l_heel_m) {
@@ -87,7 +88,7 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
       tau_model = tau_meas + observer_[f].update(data_.M.middleRows(6 + j0, 4), u_, tau_model, tau_meas, dt_s);
     const estimation::ContactForceEstimate& c = contact_[f].update(J_ca_T, tau_meas, tau_model, dt_s);
     state_.f_c_est[f] = c.f_c;
-    feet[f].stance_probability = c.probability;
+    contact_probability_[f] = c.probability;
   }
   // The quasi-static force estimate also sees a swinging leg's inertia, so the
   // filter takes stance from the gait (contact state driven by the force estimate,
@@ -97,7 +98,8 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
   // several cm up while the heel is down).
   for (int f = 0; f < kNumFeet; ++f) {
     const double above = z_sole_low_B_m_[f] - z_sole_low_B_m_[1 - f];
-    feet[f].stance_probability = above <= touchdown_clearance_m_ ? stance_trust_[f] : 0.0;
+    const double load = stance_trust_from_contact_force_ ? contact_probability_[f] : 1.0;
+    feet[f].stance_probability = above <= touchdown_clearance_m_ ? stance_trust_[f] * load : 0.0;
   }
 }
 
@@ -123,11 +125,14 @@ const EstimatedState& EstimationStage::update(const SensorFrame& s, double dt_s,
   state_.qd_rad_s = s.qd_rad_s;
   state_.ankle_q_rad = s.ankle_q_rad;
   state_.ankle_qd_rad_s = s.ankle_qd_rad_s;
-  // Joint torque from the chamber pressures: tau = r(q) (p_A A_A - p_B A_B).
+  // Joint torque from the chamber pressures less the modelled seal friction at the piston
+  // velocity: tau = r(q) (p_A A_A - p_B A_B - F_friction(r(q) qdot)).
   for (int j = 0; j < kNumJoints; ++j) {
     const robot::HydraulicActuatorParams& a = robot_.actuators[j];
-    const double force_N = s.p_A_Pa[j] * a.cylinder.area_A_m2() - s.p_B_Pa[j] * a.cylinder.area_B_m2();
-    state_.tau_meas_Nm[j] = a.linkage.moment_arm_m(s.q_rad[j]) * force_N;
+    const double r_m = a.linkage.moment_arm_m(s.q_rad[j]);
+    const double force_N = s.p_A_Pa[j] * a.cylinder.area_A_m2() - s.p_B_Pa[j] * a.cylinder.area_B_m2() -
+                           a.friction.force_N(r_m * s.qd_rad_s[j]);
+    state_.tau_meas_Nm[j] = r_m * force_N;
   }
   estimation::FeetKinematics feet;
   kinematics(s, feet, dt_s);

@@ -24,8 +24,10 @@ ServoOutput HydraulicServoLaw::update(const ServoInput& in, double dt_s) {
     return out;
   }
 
-  // Force set-point and measured force: tau = r F.
-  out.force_des_N = in.tau_des_Nm / r_m;
+  // Force set-point and measured force: tau = r F; the hydraulic force must also carry the
+  // seal friction at the present piston velocity (feed-forward of the friction model).
+  const double v_m_s = r_m * in.qd_rad_s;
+  out.force_des_N = in.tau_des_Nm / r_m + gains_.friction_compensation * act_.friction.force_N(v_m_s);
   out.force_meas_N = in.p_A_Pa * area_A_m2_ - in.p_B_Pa * area_B_m2_;
   const double e = (out.force_des_N - out.force_meas_N) / stall_force_N_;
 
@@ -33,7 +35,6 @@ ServoOutput HydraulicServoLaw::update(const ServoInput& in, double dt_s) {
   // at the present edge drops (orifice equation inverted), averaged over both chambers.
   const double ps = act_.supply_pressure_Pa, pr = act_.return_pressure_Pa;
   const double lam = act_.valve.laminar_pressure_Pa;
-  const double v_m_s = r_m * in.qd_rad_s;
   const double dpA = v_m_s >= 0.0 ? ps - in.p_A_Pa : in.p_A_Pa - pr;
   const double dpB = v_m_s >= 0.0 ? in.p_B_Pa - pr : ps - in.p_B_Pa;
   const double xA = area_A_m2_ * v_m_s / (K_ * std::sqrt(std::max(dpA, lam)));

@@ -2,7 +2,8 @@
 // Hydraulic torque servo law for one joint (1 kHz, striderd's servo thread):
 // desired joint torque -> desired piston force (F = tau / r(q)) -> normalised
 // force error from the measured chamber pressures (F = p_A A_A - p_B A_B) through
-// a PI gain, plus piston-velocity flow compensation (the spool opening that feeds
+// a PI gain (the set-point carries the modelled seal friction at the piston velocity,
+// friction_compensation), plus piston-velocity flow compensation (the spool opening that feeds
 // Q = A xdot at the present edge pressure drops), saturated to the valve range.
 // Real-time safe: no allocation, no throw; bad input is a status.
 #include "control/robot/robot_config.h"

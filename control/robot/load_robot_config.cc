@@ -266,6 +266,7 @@ ServoLawParams read_servo_law(MapReader r) {
   s.ki_per_s = r.number("ki_per_s", 0.0, 1e4, "a gain in [0, 1e4] 1/s");
   s.integrator_limit = r.number("integrator_limit", 0.0, 1.0, "a spool bound in [0, 1]");
   s.flow_compensation = r.number("flow_compensation", 0.0, 1.0, "a fraction in [0, 1]");
+  s.friction_compensation = r.number("friction_compensation", 0.0, 1.0, "a fraction in [0, 1]");
   s.spool_limit = r.number("spool_limit", 0.01, 1.0, "a spool bound in [0.01, 1]");
   r.finish();
   return s;

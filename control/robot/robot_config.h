@@ -81,6 +81,11 @@ struct FrictionParams {
   double viscous_N_s_m = 0.0;
   double coulomb_N = 0.0;
   double coulomb_velocity_m_s = 0.005;   ///< tanh smoothing width
+  /// Seal friction force at piston velocity xdot (m/s), N, with the sign of xdot: the part of
+  /// the hydraulic force p_A A_A - p_B A_B that does not reach the linkage.
+  double force_N(double xdot_m_s) const {
+    return viscous_N_s_m * xdot_m_s + coulomb_N * std::tanh(xdot_m_s / coulomb_velocity_m_s);
+  }
 };
 
 /// One hydraulic joint: valve, cylinder, linkage, oil, friction, ideal-actuator lag.
@@ -162,6 +167,7 @@ struct ServoLawParams {
   double ki_per_s = 0.0;                 ///< integral gain on the same normalised error, 1/s
   double integrator_limit = 0.0;         ///< |integral term| bound, spool units
   double flow_compensation = 1.0;        ///< fraction of the piston-velocity flow fed forward (0..1)
+  double friction_compensation = 0.0;    ///< fraction of the modelled seal friction added to the force set-point (0..1)
   double spool_limit = 1.0;              ///< |spool command| bound (0..1]
 };
 

@@ -49,9 +49,7 @@ double HydraulicActuator::step_piston(double spool_cmd, double x_m, double xdot_
   const double h = dt_s / n;
   for (int i = 0; i < n; ++i) substep(cmd, x_m, xdot_m_s, h);
   // Seal friction (smoothed Coulomb + viscous) opposes the piston velocity.
-  const auto& f = p_.friction;
-  const double friction_N = f.viscous_N_s_m * xdot_m_s + f.coulomb_N * std::tanh(xdot_m_s / f.coulomb_velocity_m_s);
-  state_.force_N = hydraulic_force_N() - friction_N;
+  state_.force_N = hydraulic_force_N() - p_.friction.force_N(xdot_m_s);
   return state_.force_N;
 }
 

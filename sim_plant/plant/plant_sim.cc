@@ -291,11 +291,13 @@ TrueSignals PlantSim::true_signals() const {
     s.p_B_Pa[i] = hydraulic_[i].state().p_B_Pa;
     if (options_.actuator == ActuatorKind::kIdeal) {
       // A torque source has no oil: the transducers report the chamber pressures that
-      // would produce the applied torque (rod side at mid supply), so torque sensing
-      // from pressures (the controller's contact-force estimate) stays consistent.
+      // would produce the applied torque through the actuator's seals (rod side at mid
+      // supply), so torque sensing from pressures (the controller's contact-force
+      // estimate, which takes the modelled seal friction off) stays consistent.
       const robot::HydraulicActuatorParams& a = robot_.actuators[i];
       const double r = a.linkage.moment_arm_m(s.q_rad[i]);
-      const double force_N = std::abs(r) > 1e-6 ? tau_hyd_[i] / r : 0.0;
+      const double force_N =
+          std::abs(r) > 1e-6 ? tau_hyd_[i] / r + a.friction.force_N(r * d->qvel[hyd_dof_[i]]) : 0.0;
       s.p_B_Pa[i] = 0.5 * (a.supply_pressure_Pa + a.return_pressure_Pa);
       s.p_A_Pa[i] = (force_N + s.p_B_Pa[i] * a.cylinder.area_B_m2()) / a.cylinder.area_A_m2();
     }

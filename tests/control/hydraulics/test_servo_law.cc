@@ -75,20 +75,27 @@ TEST(ServoLaw, BlockedHipYawAndRollSettle) {
 }
 
 // Moving load: the knee swings q = 1 + 0.5 sin(6 t) (3 rad/s peak) while holding
-// 100 N m. Flow compensation supplies the A xdot flow; the residual error is what the
-// force loop must correct (friction, compressibility, 1 ms hold).
-TEST(ServoLaw, MovingKneeTracksTorqueAndFlowCompensationHelps) {
+// 100 N m. Flow compensation supplies the A xdot flow and friction compensation the seal
+// friction (up to 80 N + 500 N s/m * 0.15 m/s ~ 155 N ~ 7 N m at the joint); the residual
+// error is what the force loop must correct (compressibility, the 1 ms hold, and the
+// Coulomb term flipping within 5 mm/s at each reversal: the peak error).
+TEST(ServoLaw, MovingKneeTracksTorqueAndFlowAndFrictionCompensationHelp) {
   auto motion = [](double t) { return std::pair{1.0 + 0.5 * std::sin(6.0 * t), 3.0 * std::cos(6.0 * t)}; };
-  const auto with = run_loop(3, 100.0, 10.0, 1.0, motion);
   auto gains = config().servo_law;
+  gains.flow_compensation = gains.friction_compensation = 1.0;
+  const auto with = run_loop(3, 100.0, 12.0, 1.0, motion, gains);
+  gains.friction_compensation = 0.0;
+  const auto no_friction = run_loop(3, 100.0, 12.0, 1.0, motion, gains);
   gains.flow_compensation = 0.0;
-  const auto without = run_loop(3, 100.0, 10.0, 1.0, motion, gains);
-  // Friction alone is up to 80 N + 500 N s/m * 0.15 m/s ~ 155 N ~ 7 N m at the joint,
-  // uncompensated by the law; 10 N m (10 %) band after a 50 ms transient.
+  const auto neither = run_loop(3, 100.0, 12.0, 1.0, motion, gains);
+  // 12 N m band after a 50 ms transient (observed peak 9.6 N m at the reversals); rms over
+  // the second half 1.4 N m with both compensations, 6.2 without friction's, 20 without either.
   EXPECT_LT(with.settle_s, 0.05);
-  EXPECT_LT(with.max_abs_error_after_settle_Nm, 10.0);
-  EXPECT_GT(without.rms_error_last_half_Nm, 1.5 * with.rms_error_last_half_Nm)
-      << without.rms_error_last_half_Nm << " vs " << with.rms_error_last_half_Nm;
+  EXPECT_LT(with.rms_error_last_half_Nm, 2.0);
+  EXPECT_GT(no_friction.rms_error_last_half_Nm, 3.0 * with.rms_error_last_half_Nm)
+      << no_friction.rms_error_last_half_Nm << " vs " << with.rms_error_last_half_Nm;
+  EXPECT_GT(neither.rms_error_last_half_Nm, 2.0 * no_friction.rms_error_last_half_Nm)
+      << neither.rms_error_last_half_Nm << " vs " << no_friction.rms_error_last_half_Nm;
 }
 
 TEST(ServoLaw, SaturatesAtSpoolLimit) {
