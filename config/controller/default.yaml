@@ -22,6 +22,8 @@ min_step_width_m: 0.08
 touchdown_clearance_m: 0.02606276185751543
 # m, a swing foot this close to the stance foot's height is touched down (kinematic evidence); < 0: off
 ground_contact_clearance_m: -1
+# scale the filter's stance weight by the force-based contact probability (with the momentum observer)
+stance_trust_from_contact_force: false
 # eq. 17 at the base position predicted for the touchdown (p + v t_left); false: the present one (paper)
 foot_placement_predict_touchdown: true
 # s, double support after reset before the first step
