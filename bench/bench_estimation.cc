@@ -1,6 +1,7 @@
 // State estimation per servo tick (1 kHz budget: well under 1 ms on one core).
 #include "control/estimation/contact_force_estimator.h"
 #include "control/estimation/leg_kinematics_adapter.h"
+#include "control/estimation/momentum_observer.h"
 #include "control/estimation/state_estimator.h"
 #include "control/model/model.h"
 
@@ -37,6 +38,22 @@ void BM_ContactForceUpdate(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(est.update(J_T, tau_meas, tau_model, 1e-3));
 }
 BENCHMARK(BM_ContactForceUpdate);
+
+// One leg's momentum-observer update (nv = 14); the CRBA it needs per tick is BM_Crba.
+void BM_LegMomentumObserver(benchmark::State& state) {
+  constexpr int kNv = 14;
+  LegMomentumObserver obs(kNv, 100.0);
+  const Eigen::MatrixXd M = Eigen::MatrixXd::Identity(kNv, kNv) + Eigen::MatrixXd::Constant(kNv, kNv, 0.1);
+  Eigen::VectorXd u = Eigen::VectorXd::Constant(kNv, 0.5);
+  const Eigen::Vector4d h_a(1.0, 20.0, 30.0, 40.0), tau(0.5, -10.0, 5.0, -60.0);
+  double t = 0.0;
+  for (auto _ : state) {
+    t += 1e-3;
+    u[8] = std::sin(t);
+    benchmark::DoNotOptimize(obs.update(M.middleRows(6, 4), u, h_a, tau, 1e-3));
+  }
+}
+BENCHMARK(BM_LegMomentumObserver);
 
 void BM_LegKinematicsAdapter(benchmark::State& state) {
   const strider::model::Model m = strider::model::load_model(

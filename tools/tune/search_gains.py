@@ -53,6 +53,10 @@ SPACE = {
     "mu": (0.3, 0.5, False),
     "touchdown_clearance_m": (0.02, 0.06, False),
     "ground_contact_clearance_m": (-0.005, 0.012, False),  # < 0: off
+    "stance_trust_from_contact_force": (0.0, 1.0, False),  # > 0.5: true
+    "fz_max_N": (600.0, 1200.0, False),
+    "foot_placement.max_step_m": (0.3, 0.45, False),
+    "gait.late_touchdown_max_s": (0.03, 0.12, False),
 }
 
 # (scenario file, duration s, kind): kind "walk" scores tracked speed, "push" the pushes.
@@ -81,18 +85,21 @@ def settings_yaml(p):
         f"min_step_width_m: {p['min_step_width_m']!r}",
         f"touchdown_clearance_m: {p['touchdown_clearance_m']!r}",
         f"ground_contact_clearance_m: {p['ground_contact_clearance_m']!r}",
-        f"mpc: {{mu: {p['mu']!r}}}",
+        f"stance_trust_from_contact_force: {'true' if p['stance_trust_from_contact_force'] > 0.5 else 'false'}",
+        f"mpc: {{mu: {p['mu']!r}, fz_max_N: {p['fz_max_N']!r}}}",
         f"gait: {{swing_duration_s: {t_sw!r}, stance_duration_s: {t_sw!r}, "
         f"contact_on_N: {p['gait.contact_on_N']!r}, contact_off_N: {0.5 * p['gait.contact_on_N']!r}, "
-        f"early_touchdown_phase: {p['gait.early_touchdown_phase']!r}}}",
+        f"early_touchdown_phase: {p['gait.early_touchdown_phase']!r}, "
+        f"late_touchdown_max_s: {p['gait.late_touchdown_max_s']!r}}}",
         f"foot_placement: {{k_raibert_s: {p['foot_placement.k_raibert_s']!r}, "
-        f"k_integral: {p['foot_placement.k_integral']!r}}}",
+        f"k_integral: {p['foot_placement.k_integral']!r}, max_step_m: {p['foot_placement.max_step_m']!r}}}",
         f"swing: {{step_height_m: {p['swing.step_height_m']!r}, "
         f"replan_freeze_phase: {p['swing.replan_freeze_phase']!r}, "
         f"touchdown_speed_mps: {p['swing.touchdown_speed_mps']!r}}}",
         f"stance_trust: {{ramp_in_s: {p['stance_trust.ramp_in_s']!r}, ramp_out_s: {p['stance_trust.ramp_out_s']!r}}}",
         "thoc:",
         f"  mu: {p['mu']!r}",
+        f"  fz_max_N: {p['fz_max_N']!r}",
         f"  kp_posture: [{kp_rp!r}, {kp_rp!r}, {kp_y!r}]",
         f"  kd_posture: [{2 * zp * math.sqrt(kp_rp)!r}, {2 * zp * math.sqrt(kp_rp)!r}, {2 * zp * math.sqrt(kp_y)!r}]",
         f"  kp_height: {kph!r}",
