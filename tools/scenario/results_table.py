@@ -17,24 +17,10 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "tools", "tune"))
+from search_gains import scenario_with_seed  # noqa: E402  (the search's scenario copier)
 SCENARIOS = ["paper_case_a", "paper_case_a_short", "paper_case_b", "walk_1mps", "stand"]
 CONTROLLERS = ["mpc_thoc", "lmpc"]
-
-
-def scenario_copy(name, controller, seed, out_dir):
-    """The shipped scenario with controller: and plant.seed replaced or added."""
-    lines = open(os.path.join(ROOT, "config", "scenarios", name + ".yaml")).read().splitlines()
-    lines = [l for l in lines if not l.startswith("controller:")] + [f"controller: {controller}"]
-    plant = [i for i, l in enumerate(lines) if l.startswith("plant:")]
-    if not plant:
-        lines += ["plant:", f"  seed: {seed}"]
-    elif lines[plant[0]].strip() == "plant:":
-        lines.insert(plant[0] + 1, f"  seed: {seed}")
-    else:
-        sys.exit(f"{name}.yaml: plant: must be a block map for --seeds")
-    path = os.path.join(out_dir, f"{name}_{controller}_s{seed}.yaml")
-    open(path, "w").write("\n".join(lines) + "\n")
-    return path
 
 
 def fmt(v, unit, digits=2):
@@ -64,7 +50,7 @@ def main():
     for name in SCENARIOS:
         for ctrl in CONTROLLERS:
             for seed in seeds:
-                path = scenario_copy(name, ctrl, seed, os.path.join(args.out, "scenarios"))
+                path = scenario_with_seed(f"config/scenarios/{name}.yaml", seed, os.path.join(args.out, "scenarios"), ctrl)
                 run_dir = os.path.join(args.out, f"{name}_{ctrl}_s{seed}")
                 cmd = [os.path.join(args.build, "bin", "strider-scenario"), "run", path, "--out", run_dir]
                 if seed != seeds[0]:

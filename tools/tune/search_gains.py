@@ -126,9 +126,12 @@ def draw(rng, centre, share=0.4, width=0.15):
     return p
 
 
-def scenario_with_seed(src, seed, out_dir):
-    """A copy of the scenario with plant.seed set (block-style plant: map, or none)."""
+def scenario_with_seed(src, seed, out_dir, controller=None):
+    """A copy of the scenario with plant.seed set (block-style plant: map, or none) and,
+    if given, `controller:` replaced (tools/scenario/results_table.py uses that)."""
     lines = open(os.path.join(ROOT, src)).read().splitlines()
+    if controller is not None:
+        lines = [line for line in lines if not line.startswith("controller:")] + [f"controller: {controller}"]
     plant = [i for i, line in enumerate(lines) if line.startswith("plant:")]
     if not plant:
         lines += ["plant:", f"  seed: {seed}"]
@@ -136,7 +139,8 @@ def scenario_with_seed(src, seed, out_dir):
         lines.insert(plant[0] + 1, f"  seed: {seed}")
     else:
         sys.exit(f"{src}: plant: must be a block map (one key per line) for --seeds")
-    path = os.path.join(out_dir, f"{os.path.basename(src)[:-5]}_s{seed}.yaml")
+    tag = f"_{controller}" if controller is not None else ""
+    path = os.path.join(out_dir, f"{os.path.basename(src)[:-5]}{tag}_s{seed}.yaml")
     open(path, "w").write("\n".join(lines) + "\n")
     return path
 
