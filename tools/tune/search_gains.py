@@ -70,6 +70,7 @@ SUITES = {
     ],
 }
 SUITES["paper"] = SUITES["regression"] + [("config/scenarios/paper_case_a.yaml", 20.0, "walk")]
+SUITES["push"] = [("config/scenarios/walk_1mps.yaml", 8.0, "walk"), ("config/scenarios/paper_case_b.yaml", 12.0, "push")]
 
 
 def settings_yaml(p):
@@ -179,7 +180,8 @@ def main():
     ap.add_argument("--candidates", type=int, default=100)
     ap.add_argument("--seeds", default="1,2", help="plant sensor seeds, comma separated")
     ap.add_argument("--suite", choices=sorted(SUITES), default="regression",
-                    help="scenarios scored: regression (the closed-loop tests') or paper (and the full case A)")
+                    help="scenarios scored: regression (the closed-loop tests'), paper (and the full case A), "
+                         "push (the 1 m/s walk and case B)")
     ap.add_argument("--center", help="JSON file with a candidate's parameters (best.json, default_center.json)")
     ap.add_argument("--uniform-share", type=float, default=0.3, help="share of candidates drawn uniformly")
     ap.add_argument("--jobs", type=int, default=2)
