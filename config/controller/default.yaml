@@ -24,6 +24,8 @@ touchdown_clearance_m: 0.02606276185751543
 ground_contact_clearance_m: -1
 # scale the filter's stance weight by the force-based contact probability (with the momentum observer)
 stance_trust_from_contact_force: false
+# joint torque from pressures less the actuators' modelled seal friction; false: pressures only
+subtract_seal_friction: false
 # eq. 17 at the base position predicted for the touchdown (p + v t_left); false: the present one (paper)
 foot_placement_predict_touchdown: true
 # s, double support after reset before the first step

@@ -83,6 +83,9 @@ struct ControllerSettings {
   /// (contact_force.contact_off_N..contact_on_N -> 0..1): a "stance" foot carrying no load is no
   /// velocity reference. Meant with the momentum observer (a quasi-static estimate is unreliable).
   bool stance_trust_from_contact_force = false;
+  /// The joint torque measurement takes the actuators' modelled seal friction off the pressure
+  /// force (robot config friction); false: tau = r (p_A A_A - p_B A_B), the seals' share included
+  bool subtract_seal_friction = false;
   bool foot_placement_predict_touchdown = true;  ///< eq. 17 at the base position predicted for touchdown
   double walk_start_s = 0.05;      ///< stand (double support) this long after reset before stepping
   mpc::MpcSettings mpc;

@@ -21,6 +21,7 @@ EstimationStage::EstimationStage(const model::Model& model, const robot::RobotCo
                 estimation::LegMomentumObserver(model.nv, use_observer_ ? settings.contact_force.momentum_observer_gain_per_s : 1.0)},
       touchdown_clearance_m_(settings.touchdown_clearance_m),
       stance_trust_from_contact_force_(settings.stance_trust_from_contact_force),
+      subtract_seal_friction_(settings.subtract_seal_friction),
       sole_height_m_(settings.sole_height_m),
       l_toe_m_(settings.mpc.l_toe_m),
       l_heel_m_(settings.mpc.l_heel_m) {
@@ -125,13 +126,13 @@ const EstimatedState& EstimationStage::update(const SensorFrame& s, double dt_s,
   state_.qd_rad_s = s.qd_rad_s;
   state_.ankle_q_rad = s.ankle_q_rad;
   state_.ankle_qd_rad_s = s.ankle_qd_rad_s;
-  // Joint torque from the chamber pressures less the modelled seal friction at the piston
-  // velocity: tau = r(q) (p_A A_A - p_B A_B - F_friction(r(q) qdot)).
+  // Joint torque from the chamber pressures, optionally less the modelled seal friction at the
+  // piston velocity: tau = r(q) (p_A A_A - p_B A_B [- F_friction(r(q) qdot)]).
   for (int j = 0; j < kNumJoints; ++j) {
     const robot::HydraulicActuatorParams& a = robot_.actuators[j];
     const double r_m = a.linkage.moment_arm_m(s.q_rad[j]);
-    const double force_N = s.p_A_Pa[j] * a.cylinder.area_A_m2() - s.p_B_Pa[j] * a.cylinder.area_B_m2() -
-                           a.friction.force_N(r_m * s.qd_rad_s[j]);
+    double force_N = s.p_A_Pa[j] * a.cylinder.area_A_m2() - s.p_B_Pa[j] * a.cylinder.area_B_m2();
+    if (subtract_seal_friction_) force_N -= a.friction.force_N(r_m * s.qd_rad_s[j]);
     state_.tau_meas_Nm[j] = r_m * force_N;
   }
   estimation::FeetKinematics feet;

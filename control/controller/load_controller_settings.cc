@@ -130,6 +130,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "m, a swing foot this close to the stance foot's height is touched down (kinematic evidence); < 0: off"),
       field("stance_trust_from_contact_force", s.stance_trust_from_contact_force,
             "scale the filter's stance weight by the force-based contact probability (with the momentum observer)"),
+      field("subtract_seal_friction", s.subtract_seal_friction,
+            "joint torque from pressures less the actuators' modelled seal friction; false: pressures only"),
       field("foot_placement_predict_touchdown", s.foot_placement_predict_touchdown,
             "eq. 17 at the base position predicted for the touchdown (p + v t_left); false: the present one (paper)"),
       field("walk_start_s", s.walk_start_s, kNonNegative, "s, double support after reset before the first step"),
