@@ -17,11 +17,11 @@ sole_height_m: 0.06
 # rad, desired yaw kept within this of the estimate
 max_yaw_lead_rad: 1
 # m, lateral distance kept between the feet in the heading frame (foothold clamp after eq. 17)
-min_step_width_m: 0.08
+min_step_width_m: 0.09554752731566289
 # m, swing contact accepted only this close to the stance foot's height
-touchdown_clearance_m: 0.02606276185751543
-# m, a swing foot this close to the stance foot's height is touched down (kinematic evidence); < 0: off
-ground_contact_clearance_m: -1
+touchdown_clearance_m: 0.020171703848500068
+# m, a swing foot this close to the stance foot's height is touched down (kinematic evidence); negative: that far below; -1: off
+ground_contact_clearance_m: -0.0033471696341654386
 # scale the filter's stance weight by the force-based contact probability (with the momentum observer)
 stance_trust_from_contact_force: false
 # joint torque from pressures less the actuators' modelled seal friction; false: pressures only
@@ -52,7 +52,7 @@ mpc:
   # true: input cost ||u - u_weight||_R about the stance weight share; false: ||u||_R as in eq. 13a
   r_about_weight_share: true
   # friction coefficient (eq. 14b-c), section 6: 0.6
-  mu: 0.3505917346014968
+  mu: 0.36538242977433416
   # N, normal force lower bound (eq. 14a)
   fz_min_N: 0
   # N, normal force upper bound (eq. 14a), section 6: 600
@@ -65,17 +65,17 @@ mpc:
 # Gait scheduler: alternating single support (time-sharing control), section 6.
 gait:
   # s, swing duration T_sw (eq. 18 phase m = t / T_sw), section 6: at most 0.25
-  swing_duration_s: 0.19516265041153233
+  swing_duration_s: 0.20015833798808905
   # s, stance duration of one leg, >= swing; double support (stance - swing) / 2 after touchdown
-  stance_duration_s: 0.19516265041153233
+  stance_duration_s: 0.20015833798808905
   # swing phase from which a contact ends the swing early (before: scuff, ignored)
-  early_touchdown_phase: 0.5
+  early_touchdown_phase: 0.5595637003709488
   # s, longest wait for contact past the nominal swing end before stance is forced
   late_touchdown_max_s: 0.08
   # N, estimated f_z above which a swing foot is in contact
-  contact_on_N: 78.18969658796188
+  contact_on_N: 71.65905628344242
   # N, f_z below which contact is released, < contact_on_N
-  contact_off_N: 39.09484829398094
+  contact_off_N: 35.82952814172121
   # leg that swings first: 0 left, 1 right
   first_swing_leg: 0
 
@@ -86,48 +86,48 @@ foot_placement:
   # m, foothold target below the stance plane (eq. 17 z), paper: 10 mm
   touchdown_depth_m: 0.01
   # m, largest horizontal foothold distance from the hip's ground projection
-  max_step_m: 0.4
+  max_step_m: 0.3921021300945548
   # m/s^2, g in the sqrt(z / g) term of eq. 17
   gravity_mps2: 9.81
   # 1/s, gain on the integral of the velocity error added to eq. 17 (not in the paper); 0: off
-  k_integral: 0.030967928198726003
+  k_integral: 0.06118235942141696
   # m, largest foothold offset of the integral term (anti wind-up)
   max_integral_offset_m: 0.1
 
 # Bezier swing trajectory, eq. 18.
 swing:
   # m, control-point height H (eq. 18; apex 0.75 H), section 6: 0.15
-  step_height_m: 0.10123510725616629
+  step_height_m: 0.10033406963222291
   # swing phase from which foothold replanning is ignored
-  replan_freeze_phase: 0.5
+  replan_freeze_phase: 0.523533785474718
   # m/s, downward foot speed past the nominal swing end (late touchdown)
   late_extension_speed_mps: 0.3
   # m/s, largest downward foot speed at touchdown (lowers p2 of eq. 18); 0: the paper's p2
-  touchdown_speed_mps: 0.6316108336105778
+  touchdown_speed_mps: 0.6545391213685551
 
 # Estimator trust in a stance foot being at rest, from the gait timing (docs/estimation.md).
 stance_trust:
   # s, trust in a stance foot rises 0 -> 1 over this time after touchdown (impact, settling)
-  ramp_in_s: 0.08
+  ramp_in_s: 0.07336957484083635
   # s, and falls 1 -> 0 over this time before the nominal lift-off (unloading, toe roll)
-  ramp_out_s: 0.06384411207369962
+  ramp_out_s: 0.05826431401947809
 
 # Task-hierarchical whole-body QP (THOC), section 5.3 (eq. 19-32), gains section 6 / docs/thoc.md.
 thoc:
   # 1/s^2, base roll/pitch/yaw stiffness (eq. 24), section 6: 20 diag(3, 3, 1)
-  kp_posture: [20, 20, 100.1326885577563]
+  kp_posture: [56.880549654008064, 56.880549654008064, 128.3463349179738]
   # 1/s, base roll/pitch/yaw damping (eq. 24), section 6: 2 diag(3, 3, 1)
-  kd_posture: [3.409667444843461, 3.409667444843461, 7.629304762999485]
+  kd_posture: [4.5251516964012275, 4.5251516964012275, 6.797402487014474]
   # 1/s^2, base height stiffness (eq. 24), section 6: 300
-  kp_height: 316.31908436916353
+  kp_height: 194.19528665147413
   # 1/s, base height damping (eq. 24), section 6: 30
-  kd_height: 22.0202251969541
+  kd_height: 15.927213060062737
   # 1/s^2, swing foot [x, y, z, yaw] stiffness (eq. 26); section 6: 5 diag(1, 1, 1, 7), stiffer here
-  kp_swing: [339.2944578918651, 339.2944578918651, 339.2944578918651, 113.0981526306217]
+  kp_swing: [376.0809140698722, 376.0809140698722, 745.4054159361609, 125.3603046899574]
   # 1/s, swing foot [x, y, z, yaw] damping (eq. 26); section 6: 0.5 diag(1, 1, 1, 7), stiffer here
-  kd_swing: [28.768331122014235, 28.768331122014235, 28.768331122014235, 16.60940371743121]
+  kd_swing: [33.553608015416565, 33.553608015416565, 47.23836436922531, 19.37218461998394]
   # friction coefficient of the contact limits (eq. 31d, as eq. 14)
-  mu: 0.3505917346014968
+  mu: 0.36538242977433416
   # N, normal force lower bound on f_mpc + delta_f (eq. 31d)
   fz_min_N: 0
   # N, normal force upper bound on f_mpc + delta_f (eq. 31d)
@@ -192,7 +192,7 @@ estimator:
     # m, leg-kinematics foot position noise per sample
     kin_position_sigma_m: 0.005
     # m/s, stance foot-velocity noise per sample
-    kin_velocity_sigma_mps: 0.14988911013732906
+    kin_velocity_sigma_mps: 0.10661099612937018
     # m, soft ground-height anchor of stance feet per sample; <= 0: off
     foot_height_sigma_m: 0.02
     # m, height the stance anchor pulls feet to (ankle over the sole: sole_height_m)
@@ -237,6 +237,6 @@ contact_force:
   # s, first-order low-pass on f_c before the flag; 0: off
   filter_time_constant_s: 0
   # 1/s, bandwidth of the leg momentum observer (inertia-compensated estimate); 0: quasi-static
-  momentum_observer_gain_per_s: 0
+  momentum_observer_gain_per_s: 184.05692082311066
   # s, larger or non-positive dt is bad input
   max_dt_s: 0.1

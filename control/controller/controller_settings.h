@@ -39,32 +39,44 @@ struct ControllerSettings {
     // mu_plan <= 0.6 / sqrt(2) = 0.42, so even a corner of the pyramid (both components at the
     // limit, seen in SIL) stays inside the cone; the search below settled at 0.35.
     //
-    // The rest of this block is the hydraulic robot's tuning, found by a random search over these
-    // keys in lockstep SIL with the plant's hydraulic actuators and the Kalman filter (scoring
-    // stepping in place, a ramp to 1 m/s, case A to 1.5 m/s and case B, sensor seeds 1-3;
-    // docs/controller.md "Tuning"). The walking results are robust to rounding these values; the
-    // 30 N s push of case B is not (3 significant digits lose it on one seed in three), so they
-    // are kept as measured. Component defaults stay at the paper's values where it gives them.
-    mpc.mu = thoc.mu = 0.3505917346014968;
-    gait.swing_duration_s = gait.stance_duration_s = 0.19516265041153233;  // section 6: at most 0.25 s
-    gait.contact_on_N = 78.18969658796188;
-    gait.contact_off_N = 39.09484829398094;
-    foot_placement.k_raibert_s = 0.25;
-    foot_placement.k_integral = 0.030967928198726003;
+    // The rest of this block is the hydraulic robot's tuning, found by a search over these keys in
+    // lockstep SIL with the plant's hydraulic actuators and the Kalman filter, sensor seeds 1-3
+    // (tools/tune/search_gains.py, docs/controller.md "Tuning"): kept are the settings that step in
+    // place, walk at 1 m/s and follow case A to 1.5 m/s without a fall on all three seeds, survive
+    // case B's 30 N s push on all three, and track the highest speed in the full case A. Single
+    // results are sensitive to small changes (docs/controller.md "Status"), so the values are kept
+    // as measured. Component defaults stay at the paper's values where it gives them.
     // The paper's p2 lands the foot at ~1.9 m/s; with the hydraulic legs that bounced the foot for
-    // ~50 ms after every touchdown (2-3 kN impacts). Fast lift, slow landing (docs/controller.md).
-    swing.touchdown_speed_mps = 0.6316108336105778;
-    swing.step_height_m = 0.10123510725616629;  // section 6: 0.15 m
-    swing.replan_freeze_phase = 0.5;
-    stance_trust.ramp_in_s = 0.08;
-    stance_trust.ramp_out_s = 0.06384411207369962;
-    thoc.kp_posture = {20.0, 20.0, 100.1326885577563};
-    thoc.kd_posture = {3.409667444843461, 3.409667444843461, 7.629304762999485};
-    thoc.kp_height = 316.31908436916353;
-    thoc.kd_height = 22.0202251969541;
-    thoc.kp_swing = {339.2944578918651, 339.2944578918651, 339.2944578918651, 113.0981526306217};
-    thoc.kd_swing = {28.768331122014235, 28.768331122014235, 28.768331122014235, 16.60940371743121};
-    estimator.base.kin_velocity_sigma_mps = 0.14988911013732906;
+    // ~50 ms after every touchdown (2-3 kN impacts): swing.touchdown_speed_mps bounds it.
+    // The swing z gain is above x-y's (the foot trailed eq. 18's fast lift by ~2 cm), which needs
+    // the momentum observer's inertia-free contact force (docs/controller.md "Touchdown detection").
+    mpc.mu = thoc.mu = 0.36538242977433416;
+    mpc.fz_max_N = thoc.fz_max_N = 600.0;  // section 6: 600 N
+    gait.swing_duration_s = gait.stance_duration_s = 0.20015833798808905;  // section 6: at most 0.25 s
+    gait.contact_on_N = 71.65905628344242;
+    gait.contact_off_N = 35.82952814172121;
+    gait.early_touchdown_phase = 0.5595637003709488;
+    gait.late_touchdown_max_s = 0.08;
+    foot_placement.k_raibert_s = 0.25;
+    foot_placement.k_integral = 0.06118235942141696;
+    foot_placement.max_step_m = 0.3921021300945548;
+    swing.touchdown_speed_mps = 0.6545391213685551;
+    swing.step_height_m = 0.10033406963222291;  // section 6: 0.15 m
+    swing.replan_freeze_phase = 0.523533785474718;
+    stance_trust.ramp_in_s = 0.07336957484083635;
+    stance_trust.ramp_out_s = 0.05826431401947809;
+    thoc.kp_posture = {56.880549654008064, 56.880549654008064, 128.3463349179738};
+    thoc.kd_posture = {4.5251516964012275, 4.5251516964012275, 6.797402487014474};
+    thoc.kp_height = 194.19528665147413;
+    thoc.kd_height = 15.927213060062737;
+    thoc.kp_swing = {376.0809140698722, 376.0809140698722, 745.4054159361609, 125.3603046899574};
+    thoc.kd_swing = {33.553608015416565, 33.553608015416565, 47.23836436922531, 19.37218461998394};
+    estimator.base.kin_velocity_sigma_mps = 0.10661099612937018;
+    contact_force.momentum_observer_gain_per_s = 184.05692082311066;
+    min_step_width_m = 0.09554752731566289;
+    touchdown_clearance_m = 0.020171703848500068;
+    ground_contact_clearance_m = -0.0033471696341654386;
+    stance_trust_from_contact_force = false;
   }
 
   LowerLayer lower_layer = LowerLayer::kThoc;
@@ -76,8 +88,9 @@ struct ControllerSettings {
   double max_yaw_lead_rad = 1.0;   ///< desired yaw kept within this of the estimate (anti wind-up)
   double min_step_width_m = 0.08;   ///< lateral distance kept between the feet (heading frame)
   double touchdown_clearance_m = 0.02606276185751543;  ///< swing contact accepted only this close to the stance foot's height
-  /// m, a swing foot whose contact point is at most this far above the stance foot's counts as
-  /// touched down (kinematic contact evidence, with the force estimate); < 0: off
+  /// m, a swing foot whose lower sole point is at most this far above the stance foot's counts as
+  /// touched down (kinematic contact evidence, with the force estimate); negative: only a foot
+  /// that far below it; -1: off in practice
   double ground_contact_clearance_m = -1.0;
   /// The filter's stance weight of a foot is also scaled by its force-based contact probability
   /// (contact_force.contact_off_N..contact_on_N -> 0..1): a "stance" foot carrying no load is no

@@ -127,7 +127,7 @@ std::vector<Binding> bind(ControllerSettings& s) {
       field("touchdown_clearance_m", s.touchdown_clearance_m, kNonNegative,
             "m, swing contact accepted only this close to the stance foot's height"),
       field("ground_contact_clearance_m", s.ground_contact_clearance_m, closed(-1, 0.1),
-            "m, a swing foot this close to the stance foot's height is touched down (kinematic evidence); < 0: off"),
+            "m, a swing foot this close to the stance foot's height is touched down (kinematic evidence); negative: that far below; -1: off"),
       field("stance_trust_from_contact_force", s.stance_trust_from_contact_force,
             "scale the filter's stance weight by the force-based contact probability (with the momentum observer)"),
       field("subtract_seal_friction", s.subtract_seal_friction,

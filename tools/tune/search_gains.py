@@ -52,7 +52,7 @@ SPACE = {
     "min_step_width_m": (0.08, 0.2, False),
     "mu": (0.3, 0.5, False),
     "touchdown_clearance_m": (0.02, 0.06, False),
-    "ground_contact_clearance_m": (-0.005, 0.012, False),  # < 0: off
+    "ground_contact_clearance_m": (-0.005, 0.012, False),  # < 0: only a foot below the stance foot
     "stance_trust_from_contact_force": (0.0, 1.0, False),  # > 0.5: true
     "fz_max_N": (600.0, 1200.0, False),
     "foot_placement.max_step_m": (0.3, 0.45, False),

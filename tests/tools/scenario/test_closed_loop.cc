@@ -92,8 +92,8 @@ TEST(ClosedLoop, SteppingInPlaceHydraulicKalmanFilter) {
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
   EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.01);  // measured 0.750
   EXPECT_GT(r.metrics.height_min_m, 0.74);           // 0.749
-  EXPECT_LT(r.metrics.roll_abs_max_rad, 0.1);        // 0.047-0.054
-  EXPECT_LT(r.metrics.pitch_abs_max_rad, 0.2);       // 0.14: the passive-ankle stance pitches
+  EXPECT_LT(r.metrics.roll_abs_max_rad, 0.1);        // 0.019-0.021 (seeds 1-3)
+  EXPECT_LT(r.metrics.pitch_abs_max_rad, 0.2);       // 0.065-0.074: the passive-ankle stance pitches
 }
 
 TEST(ClosedLoop, WalksAtOneMetrePerSecondHydraulicKalmanFilter) {
@@ -101,14 +101,15 @@ TEST(ClosedLoop, WalksAtOneMetrePerSecondHydraulicKalmanFilter) {
   const SilResult r = run_sil(sc, options());
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
   EXPECT_GE(r.metrics.max_tracked_speed_mps, 0.95);    // measured 1.00 (the whole command)
-  EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 1.0, 0.1); // 0.94-0.95
+  EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 1.0, 0.1); // 1.008-1.014 (seeds 1-3)
   EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);
 }
 
-// Paper case A shortened to 1.5 m/s (config/scenarios/paper_case_a_short.yaml). Asserted: the
-// paper's no-fall, height (0.75 +- 0.02 m) and roll (<= 0.05 rad) thresholds, which hold, and the
-// speed reached today (tracked to 1.28-1.30 m/s, 1.38 m/s over the last 2 s); the paper's speed
-// threshold (tracked to the full 1.5 m/s, last-2 s mean within 0.1 of it) is not reached yet.
+// Paper case A shortened to 1.5 m/s (config/scenarios/paper_case_a_short.yaml), asserting the
+// issue's case A thresholds at this speed: no fall, tracked to the full command (the 1 s mean
+// within 0.15 m/s of it throughout), last-2 s mean within 0.1 m/s of it, height 0.75 +- 0.02 m,
+// |roll| <= 0.05 rad. Measured on seeds 1-3: tracked 1.5, last 2 s 1.500-1.513 m/s, height mean
+// 0.748-0.749 m (min 0.744), |roll| <= 0.024 rad.
 TEST(ClosedLoop, PaperCaseAShortHydraulicKalmanFilter) {
   const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_a_short.yaml"));
   const SilResult r = run_sil(sc, options());
@@ -116,13 +117,25 @@ TEST(ClosedLoop, PaperCaseAShortHydraulicKalmanFilter) {
   EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);
   EXPECT_GT(r.metrics.height_min_m, 0.73);
   EXPECT_LE(r.metrics.roll_abs_max_rad, 0.05);
-  EXPECT_GE(r.metrics.max_tracked_speed_mps, 1.25);
-  EXPECT_GE(r.metrics.vx_mean_last2s_mps, 1.3);
+  EXPECT_GE(r.metrics.max_tracked_speed_mps, 1.5 - 1e-9);
+  EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 1.5, 0.1);
+}
+
+// Paper case A in full (0 -> 2.5 m/s in 15 s): the robot falls before the paper's 2.5 m/s
+// (docs/results.md), so the fall is not asserted; asserted is the speed reached today, as a
+// regression guard: tracked to 2.09-2.14 m/s and up past 10.5 s on seeds 1-3 (command 2.1 m/s).
+TEST(ClosedLoop, PaperCaseAReachesTwoMetresPerSecondHydraulicKalmanFilter) {
+  const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_a.yaml"));
+  const SilResult r = run_sil(sc, options());
+  EXPECT_GE(r.metrics.max_tracked_speed_mps, 2.0);
+  EXPECT_GE(r.metrics.fall_time_s.value_or(sc.duration_s), 10.0);
+  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);  // 0.748
 }
 
 // Paper case B (config/scenarios/paper_case_b.yaml): the 30 N s +x push is survived and the
-// commanded speed regained within the paper's 3 s (measured 0.5 s); the 57.5 N s lateral push
-// that follows still fells the robot (docs/results.md), so the run's fall is not asserted.
+// commanded speed regained within the paper's 3 s (measured 1.08-1.15 s, seeds 1-3); the
+// 57.5 N s lateral push that follows still fells the robot (docs/results.md), so the run's fall
+// is not asserted.
 TEST(ClosedLoop, PaperCaseBForwardPushHydraulicKalmanFilter) {
   const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_b.yaml"));
   const SilResult r = run_sil(sc, options());
@@ -135,7 +148,7 @@ TEST(ClosedLoop, PaperCaseBForwardPushHydraulicKalmanFilter) {
 }
 
 // The push-robust alternative tuning (config/controller/hydraulic_push_robust.yaml): all three
-// pushes of case B survived with no fall (seeds 1-3); it walks at ~0.3 m/s, so the commanded
+// pushes of case B survived with no fall (seeds 1-3); it walks at 0.4-0.5 m/s, so the commanded
 // 1 m/s is not regained and recovery is not asserted.
 TEST(ClosedLoop, PaperCaseBAllPushesSurvivedPushRobustSettings) {
   const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_b.yaml"));
