@@ -6,6 +6,15 @@
 #include "control/model/algorithms.h"
 
 namespace strider::controller {
+namespace {
+
+// The observers' bandwidth (validated with contact_force); 1/s stands in when they are off.
+double observer_gain(const ControllerSettings& s) {
+  const double k = s.contact_force.momentum_observer_gain_per_s;
+  return k > 0.0 ? k : 1.0;
+}
+
+}  // namespace
 
 EstimationStage::EstimationStage(const model::Model& model, const robot::RobotConfig& robot,
                                  const ControllerSettings& settings)
@@ -16,9 +25,8 @@ EstimationStage::EstimationStage(const model::Model& model, const robot::RobotCo
       contact_{estimation::ContactForceEstimator(settings.contact_force),
                estimation::ContactForceEstimator(settings.contact_force)},
       use_observer_(settings.contact_force.momentum_observer_gain_per_s > 0.0),
-      // (the gain is validated with contact_force; 1/s stands in when the observer is off)
-      observer_{estimation::LegMomentumObserver(model.nv, use_observer_ ? settings.contact_force.momentum_observer_gain_per_s : 1.0),
-                estimation::LegMomentumObserver(model.nv, use_observer_ ? settings.contact_force.momentum_observer_gain_per_s : 1.0)},
+      observer_{estimation::LegMomentumObserver(model.nv, observer_gain(settings)),
+                estimation::LegMomentumObserver(model.nv, observer_gain(settings))},
       touchdown_clearance_m_(settings.touchdown_clearance_m),
       stance_trust_from_contact_force_(settings.stance_trust_from_contact_force),
       subtract_seal_friction_(settings.subtract_seal_friction),
@@ -91,10 +99,10 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
     state_.f_c_est[f] = c.f_c;
     contact_probability_[f] = c.probability;
   }
-  // The quasi-static force estimate also sees a swinging leg's inertia, so the
-  // filter takes stance from the gait (contact state driven by the force estimate,
-  // with hysteresis and a kinematic touchdown gate, weighted by the stance timing:
-  // gait/stance_ramp.h), and a foot clearly above the other one is never in stance.
+  // The filter takes stance from the gait (contact state driven by the force estimate,
+  // with hysteresis and kinematic touchdown gates, weighted by the stance timing:
+  // gait/stance_ramp.h; optionally by the force-based contact probability), and a foot
+  // clearly above the other one is never in stance.
   // Heights compare the lower of each foot's toe and heel (a heel-first landing has the ankle
   // several cm up while the heel is down).
   for (int f = 0; f < kNumFeet; ++f) {

@@ -56,8 +56,8 @@ const TorqueCommand& WbcStage::update(const EstimatedState& est, const MpcPlan& 
                                       double dt_s) {
   // Gait on the estimated normal forces.
   gait_.set_mode(cmd.mode == Mode::kWalk ? gait::GaitMode::kWalk : gait::GaitMode::kStand);
-  // A swing foot's force estimate (quasi-static, eq. 10) also sees the leg's own
-  // inertia; it only counts as contact once the foot is near the stance plane.
+  // A swing foot's force estimate (eq. 10; quasi-static, it also sees the leg's own inertia)
+  // only counts as contact once the foot is near the stance plane.
   // A swing foot down at the stance foot's height (within ground_contact_clearance_m) is on the
   // ground whatever its force estimate says (the target is touchdown_depth_m below that plane).
   std::array<double, kNumFeet> fz = {est.f_c_est[0][3], est.f_c_est[1][3]};
