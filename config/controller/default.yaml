@@ -26,6 +26,8 @@ ground_contact_clearance_m: -0.0033471696341654386
 stance_trust_from_contact_force: false
 # joint torque from pressures less the actuators' modelled seal friction; false: pressures only
 subtract_seal_friction: false
+# plan eq. 17 for the stance leg during the other's swing, so its swing starts toward a foothold
+plan_next_while_swinging: false
 # eq. 17 at the base position predicted for the touchdown (p + v t_left); false: the present one (paper)
 foot_placement_predict_touchdown: true
 # s, double support after reset before the first step

@@ -99,6 +99,10 @@ struct ControllerSettings {
   /// The joint torque measurement takes the actuators' modelled seal friction off the pressure
   /// force (robot config friction); false: tau = r (p_A A_A - p_B A_B), the seals' share included
   bool subtract_seal_friction = false;
+  /// In single support, plan eq. 17 for the stance leg too, so its swing starts toward a foothold
+  /// (false: it starts toward its own stance position and the first replan, up to one MPC period
+  /// later, moves the target by a whole step with the foot's velocity kept at 0)
+  bool plan_next_while_swinging = false;
   bool foot_placement_predict_touchdown = true;  ///< eq. 17 at the base position predicted for touchdown
   double walk_start_s = 0.05;      ///< stand (double support) this long after reset before stepping
   mpc::MpcSettings mpc;

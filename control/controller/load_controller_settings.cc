@@ -132,6 +132,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "scale the filter's stance weight by the force-based contact probability (with the momentum observer)"),
       field("subtract_seal_friction", s.subtract_seal_friction,
             "joint torque from pressures less the actuators' modelled seal friction; false: pressures only"),
+      field("plan_next_while_swinging", s.plan_next_while_swinging,
+            "plan eq. 17 for the stance leg during the other's swing, so its swing starts toward a foothold"),
       field("foot_placement_predict_touchdown", s.foot_placement_predict_touchdown,
             "eq. 17 at the base position predicted for the touchdown (p + v t_left); false: the present one (paper)"),
       field("walk_start_s", s.walk_start_s, kNonNegative, "s, double support after reset before the first step"),

@@ -67,7 +67,16 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
   const double t_stance = s.gait.stance_duration_s;
   for (int f = 0; f < kNumFeet; ++f) {
     const bool swinging = g.legs[f].phase == gait::LegPhase::kSwing;
-    const bool next = g.swing_leg < 0 && g.next_swing_leg == f && gait.state().mode == gait::GaitMode::kWalk;
+    // The leg that lifts off next: in double support the scheduler's next leg; in single support
+    // the stance leg (it lifts off at the swing leg's touchdown, pure single support in the same
+    // tick), so the swing starts toward a planned foothold, not toward where the foot stands.
+    const bool walk_mode = gait.state().mode == gait::GaitMode::kWalk;
+    const bool next = walk_mode && !swinging &&
+                      (g.swing_leg < 0 ? g.next_swing_leg == f : (s.plan_next_while_swinging && f != g.swing_leg));
+    // The stance plane and the other foot: the other one's, unless it is the one in the air.
+    const bool other_in_air = !swinging && g.swing_leg == 1 - f;
+    const Eigen::Vector3d p_plane = other_in_air ? est.p_WA[f] : est.p_WA[1 - f];
+    const Eigen::Vector3d p_other = other_in_air ? plan_.foothold_W[1 - f] : est.p_WA[1 - f];
     if (swinging || next) {
       // Eq. 17 on the floating base, as the paper states: the whole-robot CoM
       // would include the swing leg itself and feed its motion back into its target.
@@ -78,9 +87,9 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
       fp.v_WB_W = b.v_WB_W;
       fp.v_des_W = v_des;
       fp.w_z_des_radps = wz;
-      fp.height_m = b.p_WB.z() - (est.p_WA[1 - f].z() - s.sole_height_m);
+      fp.height_m = b.p_WB.z() - (p_plane.z() - s.sole_height_m);
       fp.t_stance_s = t_stance;
-      fp.stance_plane_z_m = est.p_WA[1 - f].z() - s.sole_height_m;
+      fp.stance_plane_z_m = p_plane.z() - s.sole_height_m;
       fp.integral_offset_W = v_error_integral_.offset_W(s.foot_placement);
       // Nominal touchdown: the rest of this swing, or lift-off then a whole swing.
       const double T_sw = s.gait.swing_duration_s;
@@ -91,7 +100,7 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
       plan_.foothold_W[f] = hold.p_WF_des + Eigen::Vector3d(0.0, 0.0, s.sole_height_m);
       // Keep the feet from crossing: in the heading frame the swing foot stays at
       // least min_step_width_m to its own side of the stance foot.
-      const Eigen::Vector3d d = plan_.foothold_W[f] - est.p_WA[1 - f];
+      const Eigen::Vector3d d = plan_.foothold_W[f] - p_other;
       const double lateral = -sn * d.x() + c * d.y();      // heading-frame y of the step
       const double side = f == 0 ? 1.0 : -1.0;             // left foot steps to +y
       if (side * lateral < s.min_step_width_m) {

@@ -183,6 +183,39 @@ plant: {actuator: hydraulic, seed: 7}
   }
 }
 
+// plan_next_while_swinging: in single support the stance leg's foothold is planned ahead (eq. 17
+// at its coming touchdown, ~0.1 m or more ahead of where it stands when walking at 0.5 m/s), so
+// its swing starts toward it; off (the default), a stance leg's foothold is its own contact point.
+TEST(ClosedLoop, StanceLegFootholdIsPlannedAheadWithPlanNextWhileSwinging) {
+  const Scenario sc = parse_scenario(R"(
+name: plan_next
+duration_s: 3.0
+command:
+  - {t: 0.0, vx: 0.0}
+  - {t: 1.5, vx: 0.5, shape: quintic}
+  - {t: 3.0, vx: 0.5}
+)", "plan_next");
+  for (const bool on : {false, true}) {
+    SilOptions o = options();
+    o.controller.plan_next_while_swinging = on;
+    const SilResult r = run_sil(sc, o);
+    double ahead_sum = 0.0;
+    int n = 0;
+    for (const LogRow& row : r.log) {
+      if (row.truth.t_s < 2.0 || row.stance[0] == row.stance[1]) continue;
+      const int f = row.stance[0] ? 0 : 1;  // the stance leg while the other swings
+      ahead_sum += row.foothold_W[f].x() - row.p_WA[f].x();
+      ++n;
+    }
+    ASSERT_GT(n, 50) << on;
+    // Off, only the ticks between a touchdown and the next plan (<= 10 ms) show a foothold
+    // (the swing target the plan still holds): a mean of a few mm.
+    RecordProperty(on ? "ahead_on_m" : "ahead_off_m", std::to_string(ahead_sum / n));
+    if (on) EXPECT_GT(ahead_sum / n, 0.05);
+    else EXPECT_LT(std::abs(ahead_sum / n), 0.01);
+  }
+}
+
 // The controller's estimate is not the truth in the default configuration:
 // with the Kalman filter the estimated and true base velocities differ by the
 // sensor noise (if they were identical the controller would be reading truth).
