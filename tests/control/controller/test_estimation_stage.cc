@@ -1,5 +1,6 @@
 // The estimation stage's joint-torque measurement (with and without the seal-friction model)
 // and its toe/heel heights, against values worked out by hand from the robot description.
+#include "control/controller/cascade_controller.h"
 #include "control/controller/estimation_stage.h"
 #include "control/robot/load_robot_config.h"
 #include "tests/support/test_paths.h"
@@ -13,7 +14,7 @@ namespace {
 
 struct Fixture {
   robot::RobotConfig robot = robot::load_robot_config(strider::test::source_path("config/robot/strider.yaml"));
-  model::Model model = model::load_model(robot.urdf_path, model::ModelOptions{{"l_ankle_pitch", "r_ankle_pitch"}});
+  model::Model model = load_controller_model(robot);
   SensorFrame s;
   Fixture() {
     s.imu.f_B_mps2 = {0.0, 0.0, 9.81};  // standing still, upright
