@@ -72,6 +72,7 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
   if (use_observer_) model::crba(model_, data_);
 
   const Eigen::Matrix3d R_BW = b.R_WB.transpose();
+  std::array<double, kNumFeet> contact_probability{};
   for (int f = 0; f < kNumFeet; ++f) {
     model::contact_jacobian(model_, data_, frame_[f], Jc_);
     const Eigen::Isometry3d X_BF = model::frame_pose(model_, data_, frame_[f]);  // W-aligned
@@ -97,7 +98,7 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
       tau_model = tau_meas + observer_[f].update(data_.M.middleRows(6 + j0, 4), u_, tau_model, tau_meas, dt_s);
     const estimation::ContactForceEstimate& c = contact_[f].update(J_ca_T, tau_meas, tau_model, dt_s);
     state_.f_c_est[f] = c.f_c;
-    contact_probability_[f] = c.probability;
+    contact_probability[f] = c.probability;
   }
   // The filter takes stance from the gait (contact state driven by the force estimate,
   // with hysteresis and kinematic touchdown gates, weighted by the stance timing:
@@ -107,7 +108,7 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
   // several cm up while the heel is down).
   for (int f = 0; f < kNumFeet; ++f) {
     const double above = z_sole_low_B_m_[f] - z_sole_low_B_m_[1 - f];
-    const double load = stance_trust_from_contact_force_ ? contact_probability_[f] : 1.0;
+    const double load = stance_trust_from_contact_force_ ? contact_probability[f] : 1.0;
     feet[f].stance_probability = above <= touchdown_clearance_m_ ? stance_trust_[f] * load : 0.0;
   }
 }

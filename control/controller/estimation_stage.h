@@ -54,7 +54,6 @@ class EstimationStage {
   double touchdown_clearance_m_;
   bool stance_trust_from_contact_force_;
   bool subtract_seal_friction_;
-  std::array<double, kNumFeet> contact_probability_{};
   double sole_height_m_, l_toe_m_, l_heel_m_;  ///< sole below the ankle, toe / heel ahead of / behind it (m)
   std::array<double, kNumFeet> z_sole_low_B_m_{};  ///< lower of toe and heel relative to the base, W-aligned
   std::array<double, kNumFeet> stance_trust_{1.0, 1.0};
