@@ -17,10 +17,14 @@ SwingTrajectory::SwingTrajectory(const SwingSettings& settings) : settings_(sett
 }
 
 void SwingTrajectory::set_control_points(const Eigen::Vector3d& p_d_W) {
-  // Eq. 18 control points: p1 over the midpoint, p2 over the target, both at p0_z + H.
+  // Eq. 18 control points: p1 over the midpoint (or over p0: start_at_rest), p2 over the
+  // target, both at p0_z + H.
   pd_ = p_d_W;
   const double z_top = p0_.z() + settings_.step_height_m;
-  p1_ << 0.5 * (p0_.x() + pd_.x()), 0.5 * (p0_.y() + pd_.y()), z_top;
+  if (settings_.start_at_rest)
+    p1_ << p0_.x(), p0_.y(), z_top;
+  else
+    p1_ << 0.5 * (p0_.x() + pd_.x()), 0.5 * (p0_.y() + pd_.y()), z_top;
   double z2 = z_top;
   if (settings_.touchdown_speed_mps > 0.0)  // landing slope 3 (p_d_z - p2_z) / T >= -v
     z2 = std::min(z_top, pd_.z() + settings_.touchdown_speed_mps * duration_s_ / 3.0);

@@ -2,7 +2,8 @@
 // Third-order Bezier swing-foot trajectory (paper eq. 18) in world W:
 //   x(m) = (1-m)^3 p0 + 3m(1-m)^2 p1 + 3m^2(1-m) p2 + m^3 p_d,   m = t / T_swing in [0, 1]
 //   p1 = [mid(p0, p_d)_xy, p0_z + H],  p2 = [p_d_xy, p0_z + H]
-//   (p2_z optionally lowered to bound the touchdown speed: SwingSettings::touchdown_speed_mps).
+//   (p2_z optionally lowered to bound the touchdown speed: SwingSettings::touchdown_speed_mps;
+//   p1_xy optionally at p0_xy so the x-y reference starts at rest: SwingSettings::start_at_rest).
 // Velocity and acceleration by the chain rule (d/dt = 1/T d/dm). With p_d_z = p0_z the apex
 // is p0_z + 0.75 H at m = 1/2. Replanning p_d during swing keeps position and velocity
 // continuous (C1) at the replanning phase: see replan(). Past m = 1 (late touchdown) the
@@ -19,6 +20,11 @@ struct SwingSettings {
   /// which lands at 3 (H + depth) / T_sw, about 1.9 m/s). Otherwise p2_z is lowered to at most
   /// p_d_z + v T_sw / 3 (the end slope of eq. 18 is 3 (p_d - p2) / T_sw): fast lift, slow landing.
   double touchdown_speed_mps = 0.0;
+  /// p1_xy = p0_xy instead of the midpoint (an addition to eq. 18). The paper's p1 makes the x-y
+  /// reference start at its peak, 1.5 D / T_sw for a step of length D, from a foot that is at rest
+  /// in W at lift-off; with p1_xy = p0_xy the x-y part is 3m^2 - 2m^3: it starts at rest, peaks
+  /// at 1.5 D / T_sw at m = 1/2 and lands at rest, with at most 6 D / T_sw^2 of acceleration.
+  bool start_at_rest = false;
 };
 
 /// Desired foot point in W: position (m), velocity (m/s), acceleration (m/s^2).

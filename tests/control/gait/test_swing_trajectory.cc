@@ -77,6 +77,36 @@ TEST(SwingTrajectory, TouchdownSpeedBoundLowersOnlyP2) {
   EXPECT_LT((loose.p2() - paper.p2()).norm(), 1e-15);
 }
 
+TEST(SwingTrajectory, StartAtRestGivesSmoothStepInXyAndKeepsZ) {
+  // With p1_xy = p0_xy the x-y part is p0 + D (3m^2 - 2m^3): zero velocity at both ends, peak
+  // 1.5 D / T at m = 1/2, acceleration 6 D / T^2 at lift-off. The paper's p1 starts at 1.5 D / T.
+  const double T = 0.2;
+  const Eigen::Vector2d D = (kPd - kP0).head<2>();
+  SwingTrajectory paper;
+  paper.start(kP0, kPd, T);
+  EXPECT_LT((paper.evaluate(0.0).v_W.head<2>() - 1.5 * D / T).norm(), 1e-12);
+  SwingSettings s;
+  s.start_at_rest = true;
+  SwingTrajectory rest(s);
+  rest.start(kP0, kPd, T);
+  EXPECT_LT((rest.p1() - Eigen::Vector3d(kP0.x(), kP0.y(), 0.15)).norm(), 1e-15);
+  EXPECT_LT((rest.p2() - paper.p2()).norm(), 1e-15);
+  EXPECT_LT(rest.evaluate(0.0).v_W.head<2>().norm(), 1e-15);
+  EXPECT_LT(rest.evaluate(1.0).v_W.head<2>().norm(), 1e-12);
+  EXPECT_LT((rest.evaluate(1.0).p_W - kPd).norm(), 1e-15);
+  EXPECT_LT((rest.evaluate(0.5).v_W.head<2>() - 1.5 * D / T).norm(), 1e-12);
+  EXPECT_LT((rest.evaluate(0.0).a_W.head<2>() - 6.0 * D / (T * T)).norm(), 1e-10);
+  for (double m : {0.1, 0.37, 0.5, 0.8}) {
+    const double smooth = 3.0 * m * m - 2.0 * m * m * m;
+    EXPECT_LT((rest.evaluate(m).p_W.head<2>() - (kP0.head<2>() + smooth * D)).norm(), 1e-15) << m;
+    // z is untouched by the option.
+    EXPECT_NEAR(rest.evaluate(m).p_W.z(), paper.evaluate(m).p_W.z(), 1e-15) << m;
+  }
+  // The x-y speed never exceeds its mid-swing peak.
+  for (int k = 0; k <= 100; ++k)
+    EXPECT_LE(rest.evaluate(k / 100.0).v_W.head<2>().norm(), 1.5 * D.norm() / T + 1e-12) << k;
+}
+
 TEST(SwingTrajectory, ReplanKeepsPositionAndVelocityContinuousAndLandsOnTheNewTarget) {
   const double T = 0.25;
   SwingTrajectory sw;
