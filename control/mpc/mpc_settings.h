@@ -48,6 +48,10 @@ struct MpcSettings {
 
   /// Friction coefficient mu (eq. 14b-c), > 0.
   double mu = 0.6;
+  /// Fore-aft pyramid scale: |f_x| <= fore_aft_mu_scale mu f_z (W x), the lateral and yaw rows
+  /// keep mu; > 0, 1: the square pyramid of eq. 14b. A rectangle inside the ground's cone of
+  /// coefficient mu_g needs mu^2 (1 + scale^2) <= mu_g^2 (its corner), whatever the heading.
+  double fore_aft_mu_scale = 1.0;
   /// Normal force bounds (N), eq. 14a: 0 <= f_z <= fz_max.
   double fz_min_N = 0.0;
   double fz_max_N = 600.0;

@@ -56,6 +56,7 @@ void validate(const MpcSettings& s) {
   if (!s.q_diag.allFinite() || s.q_diag.minCoeff() < 0.0) fail("q_diag", "finite, >= 0");
   if (!s.r_diag.allFinite() || !(s.r_diag.minCoeff() > 0.0)) fail("r_diag", "finite, > 0");
   if (!(s.mu > 0.0)) fail("mu", "> 0");
+  if (!(s.fore_aft_mu_scale > 0.0)) fail("fore_aft_mu_scale", "> 0");
   if (!(s.fz_min_N >= 0.0)) fail("fz_min_N", ">= 0");
   if (!(s.fz_max_N > s.fz_min_N)) fail("fz_max_N", "> fz_min_N");
   if (!(s.l_toe_m > 0.0)) fail("l_toe_m", "> 0");

@@ -11,10 +11,11 @@ namespace {
 // coefficients of t over [tau_yaw, f_x, f_y].
 struct Tangential {
   double tau, fx, fy;
+  double mu_scale = 1.0;  // row bound: mu_scale mu f_z
 };
 Tangential tangential(const MpcSettings& s, int k) {
   switch (k) {
-    case 0: return {0.0, 1.0, 0.0};                  // f_x               (14b)
+    case 0: return {0.0, 1.0, 0.0, s.fore_aft_mu_scale};  // f_x          (14b)
     case 1: return {0.0, 0.0, 1.0};                  // f_y               (14b)
     case 2: return {1.0 / s.l_toe_m, 0.0, 1.0};      // tau/L_toe + f_y   (14c)
     default: return {-1.0 / s.l_heel_m, 0.0, 1.0};   // -tau/L_heel + f_y (14c)
@@ -32,7 +33,7 @@ void add_strip_foot_cone_rows(const MpcSettings& s, int row, int col, Eigen::Ref
     C(r0, col + 0) = t.tau;
     C(r0, col + 1) = t.fx;
     C(r0, col + 2) = t.fy;
-    C(r0, col + 3) = -s.mu;
+    C(r0, col + 3) = -t.mu_scale * s.mu;
     l(r0) = -kInf;
     u(r0) = 0.0;
     // t + mu f_z >= 0
@@ -40,7 +41,7 @@ void add_strip_foot_cone_rows(const MpcSettings& s, int row, int col, Eigen::Ref
     C(r1, col + 0) = t.tau;
     C(r1, col + 1) = t.fx;
     C(r1, col + 2) = t.fy;
-    C(r1, col + 3) = s.mu;
+    C(r1, col + 3) = t.mu_scale * s.mu;
     l(r1) = 0.0;
     u(r1) = kInf;
   }
@@ -51,7 +52,7 @@ double strip_foot_cone_residual(const MpcSettings& s, const Eigen::Vector4d& f) 
   for (int k = 0; k < 4; ++k) {
     const Tangential t = tangential(s, k);
     const double value = t.tau * f(0) + t.fx * f(1) + t.fy * f(2);
-    v = std::max(v, std::abs(value) - s.mu * f(3));
+    v = std::max(v, std::abs(value) - t.mu_scale * s.mu * f(3));
   }
   return v;
 }

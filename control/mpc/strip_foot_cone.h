@@ -1,6 +1,6 @@
 #pragma once
 // Contact-wrench constraints of one strip foot, f = [tau_yaw_Nm, f_x_N, f_y_N, f_z_N] in W:
-// friction pyramid (eq. 14b) and the yaw-moment cone (eq. 14c) as 8 one-sided rows
+// friction pyramid (eq. 14b; f_x's bound optionally scaled: MpcSettings::fore_aft_mu_scale) and the yaw-moment cone (eq. 14c) as 8 one-sided rows
 // l <= C f <= u; the normal-force bounds of eq. 14a are variable bounds. Real-time safe.
 #include <Eigen/Dense>
 

@@ -52,6 +52,7 @@ struct Thoc::Impl {
             m.n_a + kNumFeet * kConeRows, qp::HqpSettings{}) {
     validate(s);
     cone.mu = s.mu;
+    cone.fore_aft_mu_scale = s.fore_aft_mu_scale;
     cone.l_toe_m = s.l_toe_m;
     cone.l_heel_m = s.l_heel_m;
     const char* names[kNumFeet] = {"l_ankle_pitch", "r_ankle_pitch"};

@@ -20,6 +20,7 @@ struct ThocSettings {
 
   /// Contact wrench limits on f_mpc + delta_f (eq. 31d, same cone as eq. 14).
   double mu = 0.6;
+  double fore_aft_mu_scale = 1.0;  ///< |f_x| <= scale mu f_z, as MpcSettings::fore_aft_mu_scale
   double fz_min_N = 0.0;
   double fz_max_N = 600.0;
   double l_toe_m = 0.12;

@@ -223,6 +223,40 @@ TEST(SrbMpc, YawMomentConeIsActiveForALargeYawError) {
   EXPECT_GT(yaw_moment(out_wide, 0.1), yaw_moment(out, 0.1) + 1.0);
 }
 
+TEST(SrbMpc, ForeAftMuScaleMovesOnlyTheFxBound) {
+  // Residual rows: f_x is bound by scale mu f_z, f_y and the yaw rows keep mu.
+  MpcSettings s;
+  s.mu = 0.4;
+  s.fore_aft_mu_scale = 1.3;
+  const double fz = 400.0;
+  EXPECT_LE(strip_foot_cone_residual(s, {0.0, 1.29 * 0.4 * fz, 0.0, fz}), 0.0);
+  EXPECT_NEAR(strip_foot_cone_residual(s, {0.0, -1.31 * 0.4 * fz, 0.0, fz}), 0.01 * 0.4 * fz, 1e-9);
+  EXPECT_NEAR(strip_foot_cone_residual(s, {0.0, 0.0, 1.01 * 0.4 * fz, fz}), 0.01 * 0.4 * fz, 1e-9);
+
+  // In the QP: a large forward velocity error, weighted well above section 6's 1e3, asks for
+  // more f_x than friction allows; the solution sits on the f_x rows, which the scale moves by
+  // exactly its factor per unit f_z.
+  MpcInput in = standing_input(3);
+  in.desired.v_WB_W = {3.0, 0.0, 0.0};
+  s.q_diag(9) = 1e8;
+  double ratio[2] = {0.0, 0.0};
+  const double scales[2] = {1.0, 1.3};
+  for (int k = 0; k < 2; ++k) {
+    MpcSettings sk = s;
+    sk.fore_aft_mu_scale = scales[k];
+    SrbMpc mpc(sk);
+    const MpcOutput& out = mpc.update(in);
+    ASSERT_EQ(out.status, MpcStatus::kOk);
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector4d f = out.f_c.segment<4>(4 * i);
+      EXPECT_LE(strip_foot_cone_residual(sk, f), 1e-6);
+      EXPECT_NEAR(f(1), scales[k] * sk.mu * f(3), 1e-6) << "f_x not at its friction bound, scale " << scales[k];
+    }
+    ratio[k] = (out.f_c(1) + out.f_c(5)) / (out.f_c(3) + out.f_c(7));
+  }
+  EXPECT_NEAR(ratio[1] / ratio[0], 1.3, 1e-6);
+}
+
 TEST(SrbMpc, UpdateDoesNotAllocate) {
   for (int n : {3, 10}) {
     MpcSettings s;

@@ -124,6 +124,33 @@ TEST_F(ThocTest, RespectsTorqueLimitsAndFrictionCone) {
   }
 }
 
+TEST_F(ThocTest, ForeAftMuScaleSetsTheFxLimit) {
+  // A plan with f_x = 0.8 f_z on both feet: the posture level cuts it to what keeps the pitch
+  // (a few % of f_z) under the square pyramid (scale 1). With scale 0.02 (|f_x| <= 0.012 f_z)
+  // the limit is below that, so the result must sit on the narrower bound: eq. 31d uses the scale.
+  Eigen::VectorXd q, u;
+  standing_state(model, rng, q, u, 0.0);
+  model::compute_all(model, data, q, u);
+  ThocInput in = input({true, true});
+  for (int f = 0; f < 2; ++f) in.f_mpc[4 * f + 1] = 0.8 * in.f_mpc[4 * f + 3];
+  double max_ratio[2] = {0.0, 0.0};
+  const double scales[2] = {1.0, 0.02};
+  for (int k = 0; k < 2; ++k) {
+    ThocSettings s;
+    s.fore_aft_mu_scale = scales[k];
+    Thoc t(model, s);
+    const ThocOutput& out = t.update(data, in);
+    ASSERT_EQ(out.status, ThocStatus::kOk) << "scale " << scales[k] << " failed level " << out.failed_level;
+    for (int f = 0; f < 2; ++f) {
+      const Eigen::Vector4d w = out.f_total.segment<4>(4 * f);
+      EXPECT_LE(std::abs(w[1]), scales[k] * s.mu * w[3] + 1e-6) << "scale " << scales[k];
+      max_ratio[k] = std::max(max_ratio[k], std::abs(w[1]) / w[3]);
+    }
+  }
+  EXPECT_GT(max_ratio[0], 0.012 + 0.005);  // the square pyramid does not bind here
+  EXPECT_NEAR(max_ratio[1], 0.012, 1e-6);  // the narrow one does
+}
+
 TEST_F(ThocTest, DoubleStanceTracksBaseTaskExactly) {
   // In double support at rest the base posture/height task (4 rows) is
   // achievable with the 12 contact constraints' remaining freedom: its
