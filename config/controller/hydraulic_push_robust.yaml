@@ -11,7 +11,7 @@ ground_contact_clearance_m: -0.005
 stance_trust_from_contact_force: false
 mpc: {mu: 0.4173896714783323, fz_max_N: 600.0}
 gait: {swing_duration_s: 0.21059309467199888, stance_duration_s: 0.21059309467199888, contact_on_N: 40.883725532904116, contact_off_N: 20.441862766452058, early_touchdown_phase: 0.5, late_touchdown_max_s: 0.08241343544587298}
-foot_placement: {k_raibert_s: 0.0, k_integral: 0.0, max_step_m: 0.3914577854330248}
+foot_placement: {k_raibert_s: 0.0, k_raibert_lateral_s: 0.0, k_integral: 0.0, max_step_m: 0.3914577854330248}
 swing: {step_height_m: 0.09605581027864729, replan_freeze_phase: 0.8516942397624725, touchdown_speed_mps: 0.5112914949384636}
 stance_trust: {ramp_in_s: 0.06834014680674898, ramp_out_s: 0.06853665779448519}
 thoc:

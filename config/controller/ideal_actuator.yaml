@@ -80,6 +80,7 @@ gait:
 foot_placement:
   # s, Raibert velocity-error gain k (eq. 17)
   k_raibert_s: 0.1
+  k_raibert_lateral_s: 0.1
   # m, foothold target below the stance plane (eq. 17 z), paper: 10 mm
   touchdown_depth_m: 0.01
   # m, largest horizontal foothold distance from the hip's ground projection

@@ -57,7 +57,7 @@ struct ControllerSettings {
     gait.contact_off_N = 35.82952814172121;
     gait.early_touchdown_phase = 0.5595637003709488;
     gait.late_touchdown_max_s = 0.08;
-    foot_placement.k_raibert_s = 0.25;
+    foot_placement.k_raibert_s = foot_placement.k_raibert_lateral_s = 0.25;
     foot_placement.k_integral = 0.06118235942141696;
     foot_placement.max_step_m = 0.3921021300945548;
     swing.touchdown_speed_mps = 0.6545391213685551;

@@ -87,6 +87,7 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
       fp.v_WB_W = b.v_WB_W;
       fp.v_des_W = v_des;
       fp.w_z_des_radps = wz;
+      fp.heading_rad = yaw_des_;
       fp.height_m = b.p_WB.z() - (p_plane.z() - s.sole_height_m);
       fp.t_stance_s = t_stance;
       fp.stance_plane_z_m = p_plane.z() - s.sole_height_m;

@@ -3,7 +3,8 @@
 //   p_f_des = p_com + R_WB p_B_hip + t_stance/2 v_b + k (v_b - v_b_des)
 //             + 1/2 sqrt(z/g) v_b x w_z_des  [+ integral_offset_W]
 // with v_b, v_b_des the horizontal parts of the CoM velocity (z component dropped), w_z_des
-// = [0, 0, yaw rate]. The horizontal offset from the hip's projection (terms 3-5) is clamped
+// = [0, 0, yaw rate]. The Raibert gain k may differ along and across the heading (an addition:
+// k_raibert_s along, k_raibert_lateral_s across; equal, it is eq. 17's single k). The horizontal offset from the hip's projection (terms 3-5) is clamped
 // to max_step_m; z is the stance plane minus touchdown_depth_m (touch slightly early).
 // p_com is taken where it will be at touchdown, p_com + v_b t_to_touchdown_s (an addition to
 // the paper, whose p_com is the present position: a target frozen late in the swing then lands
@@ -20,6 +21,9 @@ struct FootPlacementSettings {
   /// Raibert velocity-error gain k (s), >= 0. Default 0.05 s: mid of the usual 0.03-0.1 s range,
   /// about a fifth of sqrt(z/g) = 0.28 s at 0.75 m, so the capture term cannot dominate.
   double k_raibert_s = 0.05;
+  /// Raibert gain across the heading (s), >= 0: the heading-frame y part of k (v_b - v_b_des);
+  /// k_raibert_s is then the x part. Equal to k_raibert_s: the paper's single gain.
+  double k_raibert_lateral_s = 0.05;
   /// Touchdown target below the stance plane (m), paper: 10 mm.
   double touchdown_depth_m = 0.010;
   /// Largest horizontal distance of the foothold from the hip's ground projection (m). Default
@@ -53,6 +57,7 @@ struct FootPlacementInput {
   Eigen::Vector3d v_WB_W = Eigen::Vector3d::Zero();     ///< actual CoM velocity (z ignored)
   Eigen::Vector3d v_des_W = Eigen::Vector3d::Zero();    ///< desired CoM velocity (z ignored)
   double w_z_des_radps = 0.0;                           ///< desired yaw rate
+  double heading_rad = 0.0;                             ///< yaw of the heading frame (Raibert gains' axes)
   double height_m = 0.75;                               ///< z of eq. 17 (CoM height over the ground)
   double t_stance_s = 0.25;                             ///< stance duration
   double stance_plane_z_m = 0.0;                        ///< ground height under the stance foot
@@ -64,7 +69,7 @@ struct FootPlacementInput {
 struct FootPlacement {
   Eigen::Vector3d hip_W = Eigen::Vector3d::Zero();       ///< p_com + v_b t_to_touchdown + R_WB p_B_hip
   Eigen::Vector3d neutral_W = Eigen::Vector3d::Zero();   ///< t_stance/2 v_b
-  Eigen::Vector3d raibert_W = Eigen::Vector3d::Zero();   ///< k (v_b - v_b_des)
+  Eigen::Vector3d raibert_W = Eigen::Vector3d::Zero();   ///< k (v_b - v_b_des), k per heading axis
   Eigen::Vector3d yaw_W = Eigen::Vector3d::Zero();       ///< 1/2 sqrt(z/g) v_b x w_z_des
   Eigen::Vector3d integral_W = Eigen::Vector3d::Zero();  ///< integral term (input, z dropped)
   Eigen::Vector3d p_WF_des = Eigen::Vector3d::Zero();    ///< foothold target

@@ -51,6 +51,29 @@ TEST(FootPlacement, VelocityErrorGivesTheRaibertTerm) {
   EXPECT_LT((fp.p_WF_des.head<2>() - (fp.hip_W + fp.neutral_W + fp.raibert_W + fp.yaw_W).head<2>()).norm(), 1e-15);
 }
 
+TEST(FootPlacement, RaibertGainsApplyAlongAndAcrossTheHeading) {
+  // Heading 30 deg: the error (-0.6, 0.1) in W has heading-frame parts
+  // x = -0.6 c + 0.1 s, y = 0.6 s + 0.1 c; each is scaled by its own gain and rotated back.
+  FootPlacementSettings s;
+  s.k_raibert_s = 0.2;
+  s.k_raibert_lateral_s = 0.05;
+  FootPlacementInput in = base_input();
+  in.v_WB_W = {0.4, 0.1, 0.0};
+  in.v_des_W = {1.0, 0.0, 0.0};
+  in.heading_rad = M_PI / 6.0;
+  const double c = std::cos(in.heading_rad), sn = std::sin(in.heading_rad);
+  const double ex = -0.6 * c + 0.1 * sn, ey = 0.6 * sn + 0.1 * c;
+  const Eigen::Vector3d expected = 0.2 * ex * Eigen::Vector3d(c, sn, 0.0) + 0.05 * ey * Eigen::Vector3d(-sn, c, 0.0);
+  const FootPlacement fp = plan_foothold(s, in);
+  EXPECT_LT((fp.raibert_W - expected).norm(), 1e-15);
+  // Equal gains: the paper's single k whatever the heading.
+  s.k_raibert_lateral_s = s.k_raibert_s;
+  EXPECT_LT((plan_foothold(s, in).raibert_W - 0.2 * Eigen::Vector3d(-0.6, 0.1, 0.0)).norm(), 1e-15);
+  // Zero lateral gain: no Raibert step across the heading.
+  s.k_raibert_lateral_s = 0.0;
+  EXPECT_NEAR(plan_foothold(s, in).raibert_W.dot(Eigen::Vector3d(-sn, c, 0.0)), 0.0, 1e-15);
+}
+
 TEST(FootPlacement, YawRateGivesTheCompensationTerm) {
   FootPlacementSettings s;
   FootPlacementInput in = base_input();
