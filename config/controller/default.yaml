@@ -55,6 +55,8 @@ mpc:
   r_about_weight_share: true
   # friction coefficient (eq. 14b-c), section 6: 0.6
   mu: 0.36538242977433416
+  # |f_x| <= scale mu f_z, lateral rows keep mu (rectangular pyramid; corner inside the ground cone if mu^2 (1 + scale^2) <= mu_g^2); 1: eq. 14b
+  fore_aft_mu_scale: 1
   # N, normal force lower bound (eq. 14a)
   fz_min_N: 0
   # N, normal force upper bound (eq. 14a), section 6: 600
@@ -83,8 +85,10 @@ gait:
 
 # Raibert foot placement, eq. 17.
 foot_placement:
-  # s, Raibert velocity-error gain k (eq. 17)
+  # s, Raibert velocity-error gain k (eq. 17) along the heading
   k_raibert_s: 0.25
+  # s, Raibert gain across the heading (not in the paper; = k_raibert_s: eq. 17's single k)
+  k_raibert_lateral_s: 0.25
   # m, foothold target below the stance plane (eq. 17 z), paper: 10 mm
   touchdown_depth_m: 0.01
   # m, largest horizontal foothold distance from the hip's ground projection
@@ -106,6 +110,8 @@ swing:
   late_extension_speed_mps: 0.3
   # m/s, largest downward foot speed at touchdown (lowers p2 of eq. 18); 0: the paper's p2
   touchdown_speed_mps: 0.6545391213685551
+  # p1's x-y at p0 (x-y reference starts at rest, peaks mid-swing) instead of the paper's midpoint (starts at its peak)
+  start_at_rest: false
 
 # Estimator trust in a stance foot being at rest, from the gait timing (docs/estimation.md).
 stance_trust:
@@ -130,6 +136,8 @@ thoc:
   kd_swing: [33.553608015416565, 33.553608015416565, 47.23836436922531, 19.37218461998394]
   # friction coefficient of the contact limits (eq. 31d, as eq. 14)
   mu: 0.36538242977433416
+  # |f_x| <= scale mu f_z in eq. 31d, as mpc.fore_aft_mu_scale
+  fore_aft_mu_scale: 1
   # N, normal force lower bound on f_mpc + delta_f (eq. 31d)
   fz_min_N: 0
   # N, normal force upper bound on f_mpc + delta_f (eq. 31d)

@@ -41,6 +41,7 @@ SPACE = {
     "thoc.kp_height": (100.0, 600.0, True),
     "thoc.height_damping_ratio": (0.5, 1.2, False),
     "foot_placement.k_raibert_s": (0.0, 0.25, False),
+    "foot_placement.k_raibert_lateral_s": (0.0, 0.25, False),
     "foot_placement.k_integral": (0.0, 0.15, False),
     "gait.swing_duration_s": (0.18, 0.25, False),
     "gait.contact_on_N": (40.0, 120.0, False),
@@ -57,6 +58,9 @@ SPACE = {
     "fz_max_N": (600.0, 1200.0, False),
     "foot_placement.max_step_m": (0.3, 0.45, False),
     "gait.late_touchdown_max_s": (0.03, 0.12, False),
+    "plan_next_while_swinging": (0.0, 1.0, False),  # > 0.5: true
+    "swing.start_at_rest": (0.0, 1.0, False),  # > 0.5: true
+    "fore_aft_mu_scale": (1.0, 1.6, False),  # mpc and thoc: |f_x| <= scale mu f_z
 }
 
 # (scenario file, duration s, kind): kind "walk" scores tracked speed, "push" the pushes.
@@ -73,6 +77,11 @@ SUITES["paper"] = SUITES["regression"] + [("config/scenarios/paper_case_a.yaml",
 SUITES["push"] = [("config/scenarios/walk_1mps.yaml", 8.0, "walk"), ("config/scenarios/paper_case_b.yaml", 12.0, "push")]
 
 
+def flag(v):
+    """A boolean parameter's YAML: true above 0.5."""
+    return "true" if v > 0.5 else "false"
+
+
 def settings_yaml(p):
     """The candidate as controller settings YAML (flow style; every value explicit)."""
     ks, zs = p["thoc.kp_swing_xyz"], p["thoc.swing_damping_ratio"]
@@ -86,20 +95,23 @@ def settings_yaml(p):
         f"min_step_width_m: {p['min_step_width_m']!r}",
         f"touchdown_clearance_m: {p['touchdown_clearance_m']!r}",
         f"ground_contact_clearance_m: {p['ground_contact_clearance_m']!r}",
-        f"stance_trust_from_contact_force: {'true' if p['stance_trust_from_contact_force'] > 0.5 else 'false'}",
-        f"mpc: {{mu: {p['mu']!r}, fz_max_N: {p['fz_max_N']!r}}}",
+        f"stance_trust_from_contact_force: {flag(p['stance_trust_from_contact_force'])}",
+        f"plan_next_while_swinging: {flag(p['plan_next_while_swinging'])}",
+        f"mpc: {{mu: {p['mu']!r}, fore_aft_mu_scale: {p['fore_aft_mu_scale']!r}, fz_max_N: {p['fz_max_N']!r}}}",
         f"gait: {{swing_duration_s: {t_sw!r}, stance_duration_s: {t_sw!r}, "
         f"contact_on_N: {p['gait.contact_on_N']!r}, contact_off_N: {0.5 * p['gait.contact_on_N']!r}, "
         f"early_touchdown_phase: {p['gait.early_touchdown_phase']!r}, "
         f"late_touchdown_max_s: {p['gait.late_touchdown_max_s']!r}}}",
         f"foot_placement: {{k_raibert_s: {p['foot_placement.k_raibert_s']!r}, "
+        f"k_raibert_lateral_s: {p['foot_placement.k_raibert_lateral_s']!r}, "
         f"k_integral: {p['foot_placement.k_integral']!r}, max_step_m: {p['foot_placement.max_step_m']!r}}}",
         f"swing: {{step_height_m: {p['swing.step_height_m']!r}, "
         f"replan_freeze_phase: {p['swing.replan_freeze_phase']!r}, "
-        f"touchdown_speed_mps: {p['swing.touchdown_speed_mps']!r}}}",
+        f"touchdown_speed_mps: {p['swing.touchdown_speed_mps']!r}, start_at_rest: {flag(p['swing.start_at_rest'])}}}",
         f"stance_trust: {{ramp_in_s: {p['stance_trust.ramp_in_s']!r}, ramp_out_s: {p['stance_trust.ramp_out_s']!r}}}",
         "thoc:",
         f"  mu: {p['mu']!r}",
+        f"  fore_aft_mu_scale: {p['fore_aft_mu_scale']!r}",
         f"  fz_max_N: {p['fz_max_N']!r}",
         f"  kp_posture: [{kp_rp!r}, {kp_rp!r}, {kp_y!r}]",
         f"  kd_posture: [{2 * zp * math.sqrt(kp_rp)!r}, {2 * zp * math.sqrt(kp_rp)!r}, {2 * zp * math.sqrt(kp_y)!r}]",
@@ -187,7 +199,18 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--rng-seed", type=int, default=1)
     ap.add_argument("--min-score", type=float, help="exit 1 if the best score is below this (smoke test)")
+    ap.add_argument("--fix", action="append", default=[], metavar="KEY=VALUE",
+                    help="hold a parameter at VALUE in every candidate (repeatable), e.g. --fix swing.start_at_rest=1")
     args = ap.parse_args()
+    fixed = {}
+    for item in args.fix:
+        key, sep, value = item.partition("=")
+        if not sep or key not in SPACE:
+            sys.exit(f"--fix {item}: expected KEY=VALUE with KEY one of {sorted(SPACE)}")
+        try:
+            fixed[key] = float(value)
+        except ValueError:
+            sys.exit(f"--fix {item}: VALUE must be a number")
     for sub in ("cfg", "runs", "scenarios"):
         os.makedirs(os.path.join(args.out, sub), exist_ok=True)
     scenarios = [(scenario_with_seed(src, int(s), os.path.join(args.out, "scenarios")), dur, kind)
@@ -204,6 +227,8 @@ def main():
             continue
         uniform = centre is None or rng.random() < args.uniform_share
         jobs.append((i, draw(rng, None if uniform else centre)))
+    for _, p in jobs:
+        p.update(fixed)
     best = (-1.0, None)
     with ThreadPoolExecutor(args.jobs) as ex, open(os.path.join(args.out, "results.jsonl"), "a") as f:
         for idx, score, detail, p in ex.map(lambda a: run_candidate(args, a[0], a[1], scenarios), jobs):
