@@ -110,6 +110,8 @@ swing:
   late_extension_speed_mps: 0.3
   # m/s, largest downward foot speed at touchdown (lowers p2 of eq. 18); 0: the paper's p2
   touchdown_speed_mps: 0.6545391213685551
+  # swing phase at which the x-y motion ends (x-y on phase min(m / e, 1), not in the paper); 1: eq. 18 on one clock
+  xy_end_phase: 1
   # p1's x-y at p0 (x-y reference starts at rest, peaks mid-swing) instead of the paper's midpoint (starts at its peak)
   start_at_rest: false
 

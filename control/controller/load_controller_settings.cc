@@ -195,6 +195,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "m/s, downward foot speed past the nominal swing end (late touchdown)"),
       field("swing.touchdown_speed_mps", sw.touchdown_speed_mps, kNonNegative,
             "m/s, largest downward foot speed at touchdown (lowers p2 of eq. 18); 0: the paper's p2"),
+      field("swing.xy_end_phase", sw.xy_end_phase, open_closed(0.0, 1.0),
+            "swing phase at which the x-y motion ends (x-y on phase min(m / e, 1), not in the paper); 1: eq. 18 on one clock"),
       field("swing.start_at_rest", sw.start_at_rest,
             "p1's x-y at p0 (x-y reference starts at rest, peaks mid-swing) instead of the paper's midpoint (starts at its peak)"),
 

@@ -14,6 +14,8 @@ SwingTrajectory::SwingTrajectory(const SwingSettings& settings) : settings_(sett
     throw std::invalid_argument("SwingSettings.late_extension_speed_mps: expected >= 0 m/s");
   if (!(settings_.touchdown_speed_mps >= 0.0))
     throw std::invalid_argument("SwingSettings.touchdown_speed_mps: expected >= 0 m/s (0: the paper's p2)");
+  if (!(settings_.xy_end_phase > 0.0 && settings_.xy_end_phase <= 1.0))
+    throw std::invalid_argument("SwingSettings.xy_end_phase: expected in (0, 1] (1: eq. 18 on one clock)");
 }
 
 void SwingTrajectory::set_control_points(const Eigen::Vector3d& p_d_W) {
@@ -35,7 +37,7 @@ void SwingTrajectory::start(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& 
   p0_ = p0_W;
   duration_s_ = duration_s > 0.0 ? duration_s : duration_s_;
   set_control_points(p_d_W);
-  m_replan_ = 0.0;
+  m_replan_ = u_replan_xy_ = 0.0;
   d0_.setZero();
   d1_.setZero();
 }
@@ -47,36 +49,68 @@ void SwingTrajectory::bezier(double m, Eigen::Vector3d& x, Eigen::Vector3d& dx, 
   ddx = 6.0 * n * (p2_ - 2.0 * p1_ + p0_) + 6.0 * m * (pd_ - 2.0 * p2_ + p1_);
 }
 
+double SwingTrajectory::xy_phase(double m) const { return std::min(m / settings_.xy_end_phase, 1.0); }
+
+double SwingTrajectory::xy_rate(double m) const { return m < settings_.xy_end_phase ? 1.0 / settings_.xy_end_phase : 0.0; }
+
 bool SwingTrajectory::replan(const Eigen::Vector3d& p_d_W, double m) {
   m = std::clamp(m, 0.0, 1.0);
-  if (m >= settings_.replan_freeze_phase) return false;
-  // Old curve (with its correction) at m, in the m-domain.
+  const double u_xy = xy_phase(m);
+  if (u_xy >= settings_.replan_freeze_phase) return false;
+  // Old curve (with its correction) at m; its slope in each part's own phase domain
+  // (x-y: d/du = T v / (du/dm), du/dm > 0 here since u < 1).
   const SwingPoint old_pt = evaluate(m);
-  const Eigen::Vector3d old_x = old_pt.p_W, old_dx = old_pt.v_W * duration_s_;
+  const Eigen::Vector3d old_x = old_pt.p_W;
+  Eigen::Vector3d old_dx = old_pt.v_W * duration_s_;
+  old_dx.head<2>() /= xy_rate(m);
   set_control_points(p_d_W);
-  Eigen::Vector3d x, dx, ddx;
-  bezier(m, x, dx, ddx);
+  Eigen::Vector3d x, dx, ddx, xz, dxz, ddxz;
+  bezier(u_xy, x, dx, ddx);
+  bezier(m, xz, dxz, ddxz);
+  x.z() = xz.z();
+  dx.z() = dxz.z();
   m_replan_ = m;
+  u_replan_xy_ = u_xy;
   d0_ = old_x - x;
   d1_ = old_dx - dx;
   return true;
 }
 
+void SwingTrajectory::shape(double u, double m_r, const Eigen::Vector3d& mask, Eigen::Vector3d& x,
+                            Eigen::Vector3d& dx, Eigen::Vector3d& ddx) const {
+  bezier(u, x, dx, ddx);
+  // Replanning correction c(u) = (d0 + d1 v) b(s), v = u - m_r, s = v / (1 - m_r).
+  if (u >= m_r && (d0_.any() || d1_.any())) {
+    const double L = 1.0 - m_r;
+    const double v = u - m_r, s = v / L;
+    const double b = 1.0 - 3.0 * s * s + 2.0 * s * s * s;
+    const double db = (-6.0 * s + 6.0 * s * s) / L;      // d b / du
+    const double ddb = (-6.0 + 12.0 * s) / (L * L);      // d2 b / du2
+    const Eigen::Vector3d d0 = d0_.cwiseProduct(mask), d1 = d1_.cwiseProduct(mask);
+    const Eigen::Vector3d lin = d0 + d1 * v;
+    x += lin * b;
+    dx += d1 * b + lin * db;
+    ddx += 2.0 * d1 * db + lin * ddb;
+  }
+}
+
 SwingPoint SwingTrajectory::evaluate(double m) const {
   m = std::clamp(m, 0.0, 1.0);
+  const double u_xy = xy_phase(m);
   Eigen::Vector3d x, dx, ddx;
-  bezier(m, x, dx, ddx);
-  // Replanning correction c(m) = (d0 + d1 u) b(s), u = m - m_r, s = u / (1 - m_r).
-  if (m >= m_replan_ && (d0_.any() || d1_.any())) {
-    const double L = 1.0 - m_replan_;
-    const double u = m - m_replan_, s = u / L;
-    const double b = 1.0 - 3.0 * s * s + 2.0 * s * s * s;
-    const double db = (-6.0 * s + 6.0 * s * s) / L;      // d b / dm
-    const double ddb = (-6.0 + 12.0 * s) / (L * L);      // d2 b / dm2
-    const Eigen::Vector3d lin = d0_ + d1_ * u;
-    x += lin * b;
-    dx += d1_ * b + lin * db;
-    ddx += 2.0 * d1_ * db + lin * ddb;
+  if (settings_.xy_end_phase == 1.0) {  // one clock (u_xy = m)
+    shape(m, m_replan_, Eigen::Vector3d::Ones(), x, dx, ddx);
+  } else {
+    // x-y on its own clock: the x-y shape at u = m / e (chain rule du/dm = 1/e, 0 after e), z at m.
+    Eigen::Vector3d xz, dxz, ddxz;
+    shape(u_xy, u_replan_xy_, Eigen::Vector3d(1.0, 1.0, 0.0), x, dx, ddx);
+    shape(m, m_replan_, Eigen::Vector3d(0.0, 0.0, 1.0), xz, dxz, ddxz);
+    const double g = xy_rate(m);
+    dx.head<2>() *= g;
+    ddx.head<2>() *= g * g;
+    x.z() = xz.z();
+    dx.z() = dxz.z();
+    ddx.z() = ddxz.z();
   }
   // Chain rule: d/dt = (1/T) d/dm.
   SwingPoint p;

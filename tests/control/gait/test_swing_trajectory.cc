@@ -137,6 +137,65 @@ TEST(SwingTrajectory, ReplanKeepsPositionAndVelocityContinuousAndLandsOnTheNewTa
   EXPECT_FALSE(sw.replan(Eigen::Vector3d::Zero(), 0.95));
 }
 
+TEST(SwingTrajectory, XyEndPhaseRunsTheHorizontalPartOnItsOwnClock) {
+  const double T = 0.2, e = 0.8;
+  const Eigen::Vector3d pd(0.45, 0.08, -0.01);
+  SwingTrajectory one;
+  one.start(kP0, pd, T);
+  SwingSettings s;
+  s.xy_end_phase = e;
+  SwingTrajectory fast(s);
+  fast.start(kP0, pd, T);
+  for (double m : {0.0, 0.2, 0.5, 0.79}) {
+    const SwingPoint a = fast.evaluate(m), b = one.evaluate(m / e);
+    // x-y: the one-clock curve at m / e, its velocity 1/e and acceleration 1/e^2 times faster.
+    EXPECT_LT((a.p_W.head<2>() - b.p_W.head<2>()).norm(), 1e-15) << m;
+    EXPECT_LT((a.v_W.head<2>() - b.v_W.head<2>() / e).norm(), 1e-12) << m;
+    EXPECT_LT((a.a_W.head<2>() - b.a_W.head<2>() / (e * e)).norm(), 1e-9) << m;
+    // z: unchanged.
+    EXPECT_EQ(a.p_W.z(), one.evaluate(m).p_W.z()) << m;
+  }
+  // From m = e on the foot is over the target and only descends.
+  for (double m : {0.8, 0.9, 1.0}) {
+    const SwingPoint a = fast.evaluate(m);
+    EXPECT_LT((a.p_W.head<2>() - pd.head<2>()).norm(), 1e-15) << m;
+    EXPECT_EQ(a.v_W.head<2>().norm(), 0.0) << m;
+    EXPECT_EQ(a.a_W.head<2>().norm(), 0.0) << m;
+  }
+  EXPECT_LT((fast.evaluate(1.0).p_W - pd).norm(), 1e-15);
+  // Derivatives against finite differences in time on both sides of e.
+  const double h = 1e-6;
+  for (double m : {0.1, 0.45, 0.7, 0.9}) {
+    const double t = m * T;
+    const SwingPoint p = fast.evaluate(m), pp = fast.evaluate((t + h) / T), pm = fast.evaluate((t - h) / T);
+    EXPECT_LT((p.v_W - (pp.p_W - pm.p_W) / (2 * h)).norm(), 1e-6) << m;
+    EXPECT_LT((p.a_W - (pp.v_W - pm.v_W) / (2 * h)).norm(), 1e-4) << m;
+  }
+  // Replanning stays C1 and lands on the new target at m = e.
+  const double m_r = 0.3;
+  const SwingPoint before = fast.evaluate(m_r);
+  const Eigen::Vector3d target(0.55, 0.02, -0.02);
+  ASSERT_TRUE(fast.replan(target, m_r));
+  EXPECT_LT((fast.evaluate(m_r).p_W - before.p_W).norm(), 1e-14);
+  EXPECT_LT((fast.evaluate(m_r).v_W - before.v_W).norm(), 1e-11);
+  EXPECT_LT((fast.evaluate(e).p_W.head<2>() - target.head<2>()).norm(), 1e-14);
+  EXPECT_LT((fast.evaluate(1.0).p_W - target).norm(), 1e-14);
+  for (double m : {0.5, 0.85}) {
+    const double t = m * T;
+    const SwingPoint p = fast.evaluate(m), pp = fast.evaluate((t + h) / T), pm = fast.evaluate((t - h) / T);
+    EXPECT_LT((p.v_W - (pp.p_W - pm.p_W) / (2 * h)).norm(), 1e-6) << m;
+    EXPECT_LT((p.a_W - (pp.v_W - pm.v_W) / (2 * h)).norm(), 1e-4) << m;
+  }
+  // Frozen once the x-y part reaches replan_freeze_phase of its own phase: m = 0.9 e.
+  EXPECT_FALSE(fast.replan(Eigen::Vector3d::Zero(), 0.9 * e + 1e-9));
+  EXPECT_TRUE(fast.replan(target, 0.9 * e - 1e-3));
+  // Out of range.
+  s.xy_end_phase = 0.0;
+  EXPECT_THROW(SwingTrajectory{s}, std::invalid_argument);
+  s.xy_end_phase = 1.1;
+  EXPECT_THROW(SwingTrajectory{s}, std::invalid_argument);
+}
+
 TEST(SwingTrajectory, LateExtensionMovesDownAndEvaluateDoesNotAllocate) {
   SwingTrajectory sw;
   sw.start(kP0, kPd, 0.25);
