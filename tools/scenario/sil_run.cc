@@ -163,6 +163,8 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
         row.f_total[i] = ctrl.torque().f_total[i];
         row.tau_Nm[i] = ctrl.torque().tau_Nm[i];
         row.tau_meas_Nm[i] = est.tau_meas_Nm[i];
+        row.qd_true_rad_s[i] = g.qd_rad_s[i];
+        row.spool_true[i] = g.spool[i];
       }
       row.stance = ctrl.torque().stance;
       row.fz_est_N = {est.f_c_est[0][3], est.f_c_est[1][3]};
@@ -260,7 +262,10 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
          "res_l1,res_l2,res_l3,res_l4,res_l5,res_l6,sw_x_l,sw_y_l,sw_z_l,sw_x_r,sw_y_r,sw_z_r,"
          "vkin_x_l,vkin_y_l,vkin_z_l,vkin_x_r,vkin_y_r,vkin_z_r,fz_toe_l,fz_toe_r,fz_heel_l,fz_heel_r,"
          "taum_l_hip_yaw,taum_l_hip_roll,taum_l_hip_pitch,taum_l_knee,taum_r_hip_yaw,taum_r_hip_roll,"
-         "taum_r_hip_pitch,taum_r_knee\n";
+         "taum_r_hip_pitch,taum_r_knee,"
+         "qd_l_hip_yaw,qd_l_hip_roll,qd_l_hip_pitch,qd_l_knee,qd_r_hip_yaw,qd_r_hip_roll,qd_r_hip_pitch,qd_r_knee,"
+         "spool_l_hip_yaw,spool_l_hip_roll,spool_l_hip_pitch,spool_l_knee,spool_r_hip_yaw,spool_r_hip_roll,"
+         "spool_r_hip_pitch,spool_r_knee\n";
   char buf[64];
   auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, "%.6g,", v);
@@ -302,10 +307,11 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
         std::snprintf(buf, sizeof buf, ",%.6g", (*v)[f]);
         out << buf;
       }
-    for (double v : r.tau_meas_Nm) {
-      std::snprintf(buf, sizeof buf, ",%.6g", v);
-      out << buf;
-    }
+    for (const auto* a : {&r.tau_meas_Nm, &r.qd_true_rad_s, &r.spool_true})
+      for (double v : *a) {
+        std::snprintf(buf, sizeof buf, ",%.6g", v);
+        out << buf;
+      }
     out << '\n';
   }
   if (!out) throw std::runtime_error(path + ": write failed");
