@@ -60,7 +60,8 @@ SPACE = {
     "gait.late_touchdown_max_s": (0.03, 0.12, False),
     "plan_next_while_swinging": (0.0, 1.0, False),  # > 0.5: true
     "swing.start_at_rest": (0.0, 1.0, False),  # > 0.5: true
-    "fore_aft_mu_scale": (1.0, 1.6, False),  # mpc and thoc: |f_x| <= scale mu f_z
+    "swing.xy_end_phase": (0.7, 1.0, False),
+    "fore_aft_mu_scale": (0.6, 1.6, False),  # mpc and thoc: |f_x| <= scale mu f_z (< 1: more lateral mu)
 }
 
 # (scenario file, duration s, kind): kind "walk" scores tracked speed, "push" the pushes.
@@ -107,7 +108,8 @@ def settings_yaml(p):
         f"k_integral: {p['foot_placement.k_integral']!r}, max_step_m: {p['foot_placement.max_step_m']!r}}}",
         f"swing: {{step_height_m: {p['swing.step_height_m']!r}, "
         f"replan_freeze_phase: {p['swing.replan_freeze_phase']!r}, "
-        f"touchdown_speed_mps: {p['swing.touchdown_speed_mps']!r}, start_at_rest: {flag(p['swing.start_at_rest'])}}}",
+        f"touchdown_speed_mps: {p['swing.touchdown_speed_mps']!r}, start_at_rest: {flag(p['swing.start_at_rest'])}, "
+        f"xy_end_phase: {p['swing.xy_end_phase']!r}}}",
         f"stance_trust: {{ramp_in_s: {p['stance_trust.ramp_in_s']!r}, ramp_out_s: {p['stance_trust.ramp_out_s']!r}}}",
         "thoc:",
         f"  mu: {p['mu']!r}",
