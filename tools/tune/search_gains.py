@@ -61,6 +61,7 @@ SPACE = {
     "plan_next_while_swinging": (0.0, 1.0, False),  # > 0.5: true
     "swing.start_at_rest": (0.0, 1.0, False),  # > 0.5: true
     "swing.xy_end_phase": (0.7, 1.0, False),
+    "mpc.long_horizon": (0.0, 1.0, False),  # > 0.5: N_p / N_c = 10 / 3 (docs/mpc.md), else section 6's 3 / 1
     "fore_aft_mu_scale": (0.6, 1.6, False),  # mpc and thoc: |f_x| <= scale mu f_z (< 1: more lateral mu)
 }
 
@@ -98,7 +99,8 @@ def settings_yaml(p):
         f"ground_contact_clearance_m: {p['ground_contact_clearance_m']!r}",
         f"stance_trust_from_contact_force: {flag(p['stance_trust_from_contact_force'])}",
         f"plan_next_while_swinging: {flag(p['plan_next_while_swinging'])}",
-        f"mpc: {{mu: {p['mu']!r}, fore_aft_mu_scale: {p['fore_aft_mu_scale']!r}, fz_max_N: {p['fz_max_N']!r}}}",
+        f"mpc: {{{'horizon_prediction: 10, horizon_control: 3, ' if p['mpc.long_horizon'] > 0.5 else ''}"
+        f"mu: {p['mu']!r}, fore_aft_mu_scale: {p['fore_aft_mu_scale']!r}, fz_max_N: {p['fz_max_N']!r}}}",
         f"gait: {{swing_duration_s: {t_sw!r}, stance_duration_s: {t_sw!r}, "
         f"contact_on_N: {p['gait.contact_on_N']!r}, contact_off_N: {0.5 * p['gait.contact_on_N']!r}, "
         f"early_touchdown_phase: {p['gait.early_touchdown_phase']!r}, "
