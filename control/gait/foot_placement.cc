@@ -28,10 +28,21 @@ FootPlacement plan_foothold(const FootPlacementSettings& s, const FootPlacementI
 
   // Clamp the horizontal offset from the hip projection to a reachable step.
   Eigen::Vector2d offset = (out.neutral_W + out.raibert_W + out.yaw_W + out.integral_W).head<2>();
-  const double len = offset.norm();
-  if (len > s.max_step_m) {
-    offset *= s.max_step_m / len;
-    out.clamped = true;
+  if (s.max_lateral_step_m == s.max_step_m) {
+    const double len = offset.norm();
+    if (len > s.max_step_m) {
+      offset *= s.max_step_m / len;
+      out.clamped = true;
+    }
+  } else {
+    // Heading-frame ellipse (x / a)^2 + (y / b)^2 <= 1, a along the heading: scale radially onto it.
+    const Eigen::Vector2d e_x(std::cos(in.heading_rad), std::sin(in.heading_rad));
+    const double x = offset.dot(e_x), y = e_x.x() * offset.y() - e_x.y() * offset.x();
+    const double r = std::hypot(x / s.max_step_m, y / s.max_lateral_step_m);
+    if (r > 1.0) {
+      offset /= r;
+      out.clamped = true;
+    }
   }
   out.p_WF_des.head<2>() = out.hip_W.head<2>() + offset;
   out.p_WF_des.z() = in.stance_plane_z_m - s.touchdown_depth_m;

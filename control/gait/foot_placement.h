@@ -5,7 +5,8 @@
 // with v_b, v_b_des the horizontal parts of the CoM velocity (z component dropped), w_z_des
 // = [0, 0, yaw rate]. The Raibert gain k may differ along and across the heading (an addition:
 // k_raibert_s along, k_raibert_lateral_s across; equal, it is eq. 17's single k). The horizontal offset from the hip's projection (terms 3-5) is clamped
-// to max_step_m; z is the stance plane minus touchdown_depth_m (touch slightly early).
+// to max_step_m (along the heading; max_lateral_step_m across it: an ellipse); z is the stance
+// plane minus touchdown_depth_m (touch slightly early).
 // p_com is taken where it will be at touchdown, p_com + v_b t_to_touchdown_s (an addition to
 // the paper, whose p_com is the present position: a target frozen late in the swing then lands
 // short by v_b times the time left, 0.1 m at 1.5 m/s, and the robot speeds up; 0 gives eq. 17).
@@ -29,6 +30,10 @@ struct FootPlacementSettings {
   /// Largest horizontal distance of the foothold from the hip's ground projection (m). Default
   /// 0.40 m: a 0.76 m leg at 0.75 m base height reaches about 0.45 m, keep some margin.
   double max_step_m = 0.40;
+  /// Largest offset across the heading (m), > 0 (an addition): the offset is clamped to the
+  /// ellipse with semi-axes max_step_m along the heading and this across it (heading frame);
+  /// equal to max_step_m: the circle of radius max_step_m.
+  double max_lateral_step_m = 0.40;
   double gravity_mps2 = 9.81;
   /// Integral gain k_i (1/s): offset = k_i * integral of (v_b - v_b_des) dt, >= 0; 0: the paper's eq. 17.
   double k_integral = 0.0;
@@ -73,7 +78,7 @@ struct FootPlacement {
   Eigen::Vector3d yaw_W = Eigen::Vector3d::Zero();       ///< 1/2 sqrt(z/g) v_b x w_z_des
   Eigen::Vector3d integral_W = Eigen::Vector3d::Zero();  ///< integral term (input, z dropped)
   Eigen::Vector3d p_WF_des = Eigen::Vector3d::Zero();    ///< foothold target
-  bool clamped = false;                                  ///< offset limited to max_step_m
+  bool clamped = false;                                  ///< offset limited to the step ellipse
 };
 
 /// Eq. 17 with the step clamp and the touchdown depth. Real-time safe.

@@ -74,6 +74,34 @@ TEST(FootPlacement, RaibertGainsApplyAlongAndAcrossTheHeading) {
   EXPECT_NEAR(plan_foothold(s, in).raibert_W.dot(Eigen::Vector3d(-sn, c, 0.0)), 0.0, 1e-15);
 }
 
+TEST(FootPlacement, StepEllipseClampsAlongAndAcrossTheHeading) {
+  // Heading 90 deg (walking along +y): a 0.5 m offset along the heading is cut to max_step_m,
+  // one across it to max_lateral_step_m, a diagonal one radially onto the ellipse.
+  FootPlacementSettings s;
+  s.max_step_m = 0.4;
+  s.max_lateral_step_m = 0.1;
+  FootPlacementInput in = base_input();
+  in.heading_rad = M_PI / 2.0;
+  in.v_des_W = Eigen::Vector3d::Zero();
+  in.t_stance_s = 1.0;  // neutral term = 0.5 v_b: the offset is set through v_b
+  auto offset = [&](const Eigen::Vector3d& v) {
+    in.v_WB_W = v;
+    const FootPlacement fp = plan_foothold(s, in);
+    return Eigen::Vector2d((fp.p_WF_des - fp.hip_W).head<2>());
+  };
+  s.k_raibert_s = s.k_raibert_lateral_s = 0.0;
+  in.t_to_touchdown_s = 0.0;
+  EXPECT_LT((offset({0.0, 1.0, 0.0}) - Eigen::Vector2d(0.0, 0.4)).norm(), 1e-12);   // along: 0.5 -> 0.4
+  EXPECT_LT((offset({1.0, 0.0, 0.0}) - Eigen::Vector2d(0.1, 0.0)).norm(), 1e-12);   // across: 0.5 -> 0.1
+  EXPECT_LT((offset({0.1, 0.5, 0.0}) - Eigen::Vector2d(0.05, 0.25)).norm(), 1e-12); // inside: kept
+  const Eigen::Vector2d diag = offset({1.0, 1.0, 0.0});  // (0.5, 0.5) W = (0.5 along, -0.5 across)
+  EXPECT_NEAR(std::hypot(diag.y() / 0.4, diag.x() / 0.1), 1.0, 1e-12);  // on the ellipse
+  EXPECT_NEAR(diag.x(), diag.y(), 1e-12);                                // same direction
+  // Equal semi-axes: the circle.
+  s.max_lateral_step_m = s.max_step_m;
+  EXPECT_NEAR(offset({1.0, 1.0, 0.0}).norm(), 0.4, 1e-12);
+}
+
 TEST(FootPlacement, YawRateGivesTheCompensationTerm) {
   FootPlacementSettings s;
   FootPlacementInput in = base_input();
