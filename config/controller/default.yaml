@@ -17,17 +17,17 @@ sole_height_m: 0.06
 # rad, desired yaw kept within this of the estimate
 max_yaw_lead_rad: 1
 # m, lateral distance kept between the feet in the heading frame (foothold clamp after eq. 17)
-min_step_width_m: 0.09554752731566289
+min_step_width_m: 0.09942082528277459
 # m, swing contact accepted only this close to the stance foot's height
-touchdown_clearance_m: 0.020171703848500068
+touchdown_clearance_m: 0.02
 # m, a swing foot this close to the stance foot's height is touched down (kinematic evidence); negative: that far below; -1: off
-ground_contact_clearance_m: -0.0033471696341654386
+ground_contact_clearance_m: 0.011009724515031207
 # scale the filter's stance weight by the force-based contact probability (with the momentum observer)
 stance_trust_from_contact_force: false
 # joint torque from pressures less the actuators' modelled seal friction; false: pressures only
 subtract_seal_friction: false
 # plan eq. 17 for the stance leg during the other's swing, so its swing starts toward a foothold
-plan_next_while_swinging: false
+plan_next_while_swinging: true
 # eq. 17 at the base position predicted for the touchdown (p + v t_left); false: the present one (paper)
 foot_placement_predict_touchdown: true
 # s, double support after reset before the first step
@@ -54,13 +54,13 @@ mpc:
   # true: input cost ||u - u_weight||_R about the stance weight share; false: ||u||_R as in eq. 13a
   r_about_weight_share: true
   # friction coefficient (eq. 14b-c), section 6: 0.6
-  mu: 0.36538242977433416
+  mu: 0.41142528011942053
   # |f_x| <= scale mu f_z, lateral rows keep mu (rectangular pyramid; corner inside the ground cone if mu^2 (1 + scale^2) <= mu_g^2); 1: eq. 14b
-  fore_aft_mu_scale: 1
+  fore_aft_mu_scale: 0.6
   # N, normal force lower bound (eq. 14a)
   fz_min_N: 0
   # N, normal force upper bound (eq. 14a), section 6: 600
-  fz_max_N: 600
+  fz_max_N: 1153.390160466672
   # m, ankle projection to the toe contact (eq. 14c)
   l_toe_m: 0.12
   # m, ankle projection to the heel contact (eq. 14c)
@@ -69,81 +69,83 @@ mpc:
 # Gait scheduler: alternating single support (time-sharing control), section 6.
 gait:
   # s, swing duration T_sw (eq. 18 phase m = t / T_sw), section 6: at most 0.25
-  swing_duration_s: 0.20015833798808905
+  swing_duration_s: 0.23300822899560292
   # s, stance duration of one leg, >= swing; double support (stance - swing) / 2 after touchdown
-  stance_duration_s: 0.20015833798808905
+  stance_duration_s: 0.23300822899560292
   # swing phase from which a contact ends the swing early (before: scuff, ignored)
-  early_touchdown_phase: 0.5595637003709488
+  early_touchdown_phase: 0.6967552900222613
   # s, longest wait for contact past the nominal swing end before stance is forced
-  late_touchdown_max_s: 0.08
+  late_touchdown_max_s: 0.08080405151594534
   # N, estimated f_z above which a swing foot is in contact
-  contact_on_N: 71.65905628344242
+  contact_on_N: 140.00400399258166
   # N, f_z below which contact is released, < contact_on_N
-  contact_off_N: 35.82952814172121
+  contact_off_N: 70.00200199629083
   # leg that swings first: 0 left, 1 right
   first_swing_leg: 0
 
 # Raibert foot placement, eq. 17.
 foot_placement:
   # s, Raibert velocity-error gain k (eq. 17) along the heading
-  k_raibert_s: 0.25
+  k_raibert_s: 0.1978596710886473
   # s, Raibert gain across the heading (not in the paper; = k_raibert_s: eq. 17's single k)
-  k_raibert_lateral_s: 0.25
+  k_raibert_lateral_s: 0.20776291567075392
   # m, foothold target below the stance plane (eq. 17 z), paper: 10 mm
   touchdown_depth_m: 0.01
-  # m, largest horizontal foothold distance from the hip's ground projection
-  max_step_m: 0.3921021300945548
+  # m, largest horizontal foothold distance from the hip's ground projection (along the heading)
+  max_step_m: 0.2
+  # m, largest foothold offset across the heading (step ellipse, not in the paper); = max_step_m: a circle
+  max_lateral_step_m: 0.2
   # m/s^2, g in the sqrt(z / g) term of eq. 17
   gravity_mps2: 9.81
   # 1/s, gain on the integral of the velocity error added to eq. 17 (not in the paper); 0: off
-  k_integral: 0.06118235942141696
+  k_integral: 0.10618792144761618
   # m, largest foothold offset of the integral term (anti wind-up)
   max_integral_offset_m: 0.1
 
 # Bezier swing trajectory, eq. 18.
 swing:
   # m, control-point height H (eq. 18; apex 0.75 H), section 6: 0.15
-  step_height_m: 0.10033406963222291
+  step_height_m: 0.09026167917315707
   # swing phase from which foothold replanning is ignored
-  replan_freeze_phase: 0.523533785474718
+  replan_freeze_phase: 0.6521466642145385
   # m/s, downward foot speed past the nominal swing end (late touchdown)
   late_extension_speed_mps: 0.3
   # m/s, largest downward foot speed at touchdown (lowers p2 of eq. 18); 0: the paper's p2
-  touchdown_speed_mps: 0.6545391213685551
+  touchdown_speed_mps: 0.6124767753691183
   # swing phase at which the x-y motion ends (x-y on phase min(m / e, 1), not in the paper); 1: eq. 18 on one clock
   xy_end_phase: 1
   # p1's x-y at p0 (x-y reference starts at rest, peaks mid-swing) instead of the paper's midpoint (starts at its peak)
-  start_at_rest: false
+  start_at_rest: true
 
 # Estimator trust in a stance foot being at rest, from the gait timing (docs/estimation.md).
 stance_trust:
   # s, trust in a stance foot rises 0 -> 1 over this time after touchdown (impact, settling)
-  ramp_in_s: 0.07336957484083635
+  ramp_in_s: 0.013558874387057582
   # s, and falls 1 -> 0 over this time before the nominal lift-off (unloading, toe roll)
-  ramp_out_s: 0.05826431401947809
+  ramp_out_s: 0.023451338230918273
 
 # Task-hierarchical whole-body QP (THOC), section 5.3 (eq. 19-32), gains section 6 / docs/thoc.md.
 thoc:
   # 1/s^2, base roll/pitch/yaw stiffness (eq. 24), section 6: 20 diag(3, 3, 1)
-  kp_posture: [56.880549654008064, 56.880549654008064, 128.3463349179738]
+  kp_posture: [32.46668472170834, 32.46668472170834, 118.45108468950814]
   # 1/s, base roll/pitch/yaw damping (eq. 24), section 6: 2 diag(3, 3, 1)
-  kd_posture: [4.5251516964012275, 4.5251516964012275, 6.797402487014474]
+  kd_posture: [6.2742829687442265, 6.2742829687442265, 11.984354596249277]
   # 1/s^2, base height stiffness (eq. 24), section 6: 300
-  kp_height: 194.19528665147413
+  kp_height: 498.22240260481385
   # 1/s, base height damping (eq. 24), section 6: 30
-  kd_height: 15.927213060062737
+  kd_height: 27.81971154209491
   # 1/s^2, swing foot [x, y, z, yaw] stiffness (eq. 26); section 6: 5 diag(1, 1, 1, 7), stiffer here
-  kp_swing: [376.0809140698722, 376.0809140698722, 745.4054159361609, 125.3603046899574]
+  kp_swing: [321.26097552159337, 321.26097552159337, 128.50439020863735, 107.08699184053113]
   # 1/s, swing foot [x, y, z, yaw] damping (eq. 26); section 6: 0.5 diag(1, 1, 1, 7), stiffer here
-  kd_swing: [33.553608015416565, 33.553608015416565, 47.23836436922531, 19.37218461998394]
+  kd_swing: [35.09365335990939, 35.09365335990939, 22.195175206746892, 20.2613302141911]
   # friction coefficient of the contact limits (eq. 31d, as eq. 14)
-  mu: 0.36538242977433416
+  mu: 0.41142528011942053
   # |f_x| <= scale mu f_z in eq. 31d, as mpc.fore_aft_mu_scale
-  fore_aft_mu_scale: 1
+  fore_aft_mu_scale: 0.6
   # N, normal force lower bound on f_mpc + delta_f (eq. 31d)
   fz_min_N: 0
   # N, normal force upper bound on f_mpc + delta_f (eq. 31d)
-  fz_max_N: 600
+  fz_max_N: 1153.390160466672
   # m, ankle to toe contact (eq. 31d yaw-moment limit)
   l_toe_m: 0.12
   # m, ankle to heel contact (eq. 31d yaw-moment limit)
@@ -204,7 +206,7 @@ estimator:
     # m, leg-kinematics foot position noise per sample
     kin_position_sigma_m: 0.005
     # m/s, stance foot-velocity noise per sample
-    kin_velocity_sigma_mps: 0.10661099612937018
+    kin_velocity_sigma_mps: 0.061506504361314815
     # m, soft ground-height anchor of stance feet per sample; <= 0: off
     foot_height_sigma_m: 0.02
     # m, height the stance anchor pulls feet to (ankle over the sole: sole_height_m)
@@ -249,6 +251,6 @@ contact_force:
   # s, first-order low-pass on f_c before the flag; 0: off
   filter_time_constant_s: 0
   # 1/s, bandwidth of the leg momentum observer (inertia-compensated estimate); 0: quasi-static
-  momentum_observer_gain_per_s: 184.05692082311066
+  momentum_observer_gain_per_s: 117.27114375536678
   # s, larger or non-positive dt is bad input
   max_dt_s: 0.1

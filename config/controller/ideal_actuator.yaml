@@ -29,7 +29,14 @@ walk_start_s: 0.05
 foot_placement_predict_touchdown: false
 
 # Single-rigid-body MPC, paper section 5.1 (eq. 11-16), gains from section 6.
+# Keys added after this tuning, pinned to the values it was verified with (session 3 defaults):
+ground_contact_clearance_m: -0.0033471696341654386
+stance_trust_from_contact_force: false
+subtract_seal_friction: false
+plan_next_while_swinging: false
+
 mpc:
+  fore_aft_mu_scale: 1
   # s, MPC step and period (eq. 12 discretisation), section 6: 0.01
   dt_s: 0.01
   # steps, prediction horizon N_p (eq. 13), section 6: 3
@@ -83,8 +90,10 @@ foot_placement:
   k_raibert_lateral_s: 0.1
   # m, foothold target below the stance plane (eq. 17 z), paper: 10 mm
   touchdown_depth_m: 0.01
-  # m, largest horizontal foothold distance from the hip's ground projection
+  # m, largest horizontal foothold distance from the hip's ground projection (along the heading)
   max_step_m: 0.4
+  # m, largest foothold offset across the heading (step ellipse, not in the paper); = max_step_m: a circle
+  max_lateral_step_m: 0.4
   # m/s^2, g in the sqrt(z / g) term of eq. 17
   gravity_mps2: 9.81
   # 1/s, gain on the integral of the velocity error added to eq. 17 (not in the paper); 0: off
@@ -94,6 +103,8 @@ foot_placement:
 
 # Bezier swing trajectory, eq. 18.
 swing:
+  start_at_rest: false
+  xy_end_phase: 1
   # m, control-point height H (eq. 18; apex 0.75 H), section 6: 0.15
   step_height_m: 0.15
   # swing phase from which foothold replanning is ignored
@@ -112,6 +123,7 @@ stance_trust:
 
 # Task-hierarchical whole-body QP (THOC), section 5.3 (eq. 19-32), gains section 6 / docs/thoc.md.
 thoc:
+  fore_aft_mu_scale: 1
   # 1/s^2, base roll/pitch/yaw stiffness (eq. 24), section 6: 20 diag(3, 3, 1)
   kp_posture: [60, 60, 60]
   # 1/s, base roll/pitch/yaw damping (eq. 24), section 6: 2 diag(3, 3, 1)
@@ -226,6 +238,7 @@ estimator:
 
 # Contact wrench from joint torques (eq. 10 actuated rows) and contact flag with hysteresis.
 contact_force:
+  momentum_observer_gain_per_s: 184.05692082311066
   # Tikhonov lambda / sigma_max(J_ca') of the damped pseudo-inverse
   damping_ratio: 0.001
   # N, f_z at or above which the contact flag turns on

@@ -35,48 +35,58 @@ struct AnkleMotorSettings {
 struct ControllerSettings {
   ControllerSettings() {
     estimator.base.ground_height_m = sole_height_m;  // stance anchor: ankle over the sole
-    // Friction pyramid inscribed in the ground's cone (mu = 0.6): |f_x|, |f_y| <= mu_plan f_z with
-    // mu_plan <= 0.6 / sqrt(2) = 0.42, so even a corner of the pyramid (both components at the
-    // limit, seen in SIL) stays inside the cone; the search below settled at 0.35.
+    // Friction pyramid inside the ground's cone (mu = 0.6): |f_y| <= mu_plan f_z and |f_x| <=
+    // fore_aft_mu_scale mu_plan f_z; its corner, sqrt(0.411^2 + 0.247^2) = 0.48, stays inside the
+    // cone. The search below gave the lateral rows more friction than the fore-aft ones: wide
+    // lateral steps after a side push need |f_y| / f_z up to the step's offset over the height.
     //
-    // The rest of this block is the hydraulic robot's tuning, found by a search over these keys in
-    // lockstep SIL with the plant's hydraulic actuators and the Kalman filter, sensor seeds 1-3
-    // (tools/tune/search_gains.py, docs/controller.md "Tuning"): kept are the settings that step in
-    // place, walk at 1 m/s and follow case A to 1.5 m/s without a fall on all three seeds, survive
-    // case B's 30 N s push on all three, and track the highest speed in the full case A. Single
-    // results are sensitive to small changes (docs/controller.md "Status"), so the values are kept
-    // as measured. Component defaults stay at the paper's values where it gives them.
+    // The rest of this block is the hydraulic robot's tuning, found by hill climbs over these keys
+    // in lockstep SIL with the plant's hydraulic actuators and the Kalman filter
+    // (tools/tune/search_gains.py, docs/controller.md "Tuning"): kept is the candidate that steps
+    // in place, walks at 1 m/s and follows case A to 1.5 m/s without a fall, and survives all three
+    // case B pushes with the speed back within 3 s, on sensor seeds 1-5, with the highest speed in
+    // the full case A. Single results are sensitive to small changes (docs/controller.md
+    // "Status"), so the values are kept as measured. Component defaults stay at the paper's values
+    // where it gives them.
     // The paper's p2 lands the foot at ~1.9 m/s; with the hydraulic legs that bounced the foot for
     // ~50 ms after every touchdown (2-3 kN impacts): swing.touchdown_speed_mps bounds it.
-    // The swing z gain is above x-y's (the foot trailed eq. 18's fast lift by ~2 cm), which needs
-    // the momentum observer's inertia-free contact force (docs/controller.md "Touchdown detection").
-    mpc.mu = thoc.mu = 0.36538242977433416;
-    mpc.fz_max_N = thoc.fz_max_N = 600.0;  // section 6: 600 N
-    gait.swing_duration_s = gait.stance_duration_s = 0.20015833798808905;  // section 6: at most 0.25 s
-    gait.contact_on_N = 71.65905628344242;
-    gait.contact_off_N = 35.82952814172121;
-    gait.early_touchdown_phase = 0.5595637003709488;
-    gait.late_touchdown_max_s = 0.08;
-    foot_placement.k_raibert_s = foot_placement.k_raibert_lateral_s = 0.25;
-    foot_placement.k_integral = 0.06118235942141696;
-    foot_placement.max_step_m = 0.3921021300945548;
-    swing.touchdown_speed_mps = 0.6545391213685551;
-    swing.step_height_m = 0.10033406963222291;  // section 6: 0.15 m
-    swing.replan_freeze_phase = 0.523533785474718;
-    stance_trust.ramp_in_s = 0.07336957484083635;
-    stance_trust.ramp_out_s = 0.05826431401947809;
-    thoc.kp_posture = {56.880549654008064, 56.880549654008064, 128.3463349179738};
-    thoc.kd_posture = {4.5251516964012275, 4.5251516964012275, 6.797402487014474};
-    thoc.kp_height = 194.19528665147413;
-    thoc.kd_height = 15.927213060062737;
-    thoc.kp_swing = {376.0809140698722, 376.0809140698722, 745.4054159361609, 125.3603046899574};
-    thoc.kd_swing = {33.553608015416565, 33.553608015416565, 47.23836436922531, 19.37218461998394};
-    estimator.base.kin_velocity_sigma_mps = 0.10661099612937018;
-    contact_force.momentum_observer_gain_per_s = 184.05692082311066;
-    min_step_width_m = 0.09554752731566289;
-    touchdown_clearance_m = 0.020171703848500068;
-    ground_contact_clearance_m = -0.0033471696341654386;
+    // The swing starts toward a planned foothold (plan_next_while_swinging) with its x-y part at
+    // rest (swing.start_at_rest). A foot within ground_contact_clearance_m of the stance foot's
+    // height counts as down from early_touchdown_phase on (kinematic touchdown; flat ground).
+    // f_z max above section 6's 600 N: in single support the 150 N downward push alone needs 590 N.
+    mpc.mu = thoc.mu = 0.41142528011942053;
+    mpc.fore_aft_mu_scale = thoc.fore_aft_mu_scale = 0.6;  // |f_x| <= scale mu f_z (more lateral than fore-aft friction)
+    mpc.fz_max_N = thoc.fz_max_N = 1153.390160466672;  // section 6: 600 N (the -z push needs more)
+    gait.swing_duration_s = gait.stance_duration_s = 0.23300822899560292;  // section 6: at most 0.25 s
+    gait.contact_on_N = 140.00400399258166;
+    gait.contact_off_N = 70.00200199629083;
+    gait.early_touchdown_phase = 0.6967552900222613;
+    gait.late_touchdown_max_s = 0.08080405151594534;
+    foot_placement.k_raibert_s = 0.1978596710886473;
+    foot_placement.k_raibert_lateral_s = 0.20776291567075392;
+    foot_placement.k_integral = 0.10618792144761618;
+    foot_placement.max_step_m = 0.2;
+    foot_placement.max_lateral_step_m = 0.2;
+    swing.touchdown_speed_mps = 0.6124767753691183;
+    swing.step_height_m = 0.09026167917315707;  // section 6: 0.15 m
+    swing.replan_freeze_phase = 0.6521466642145385;
+    swing.start_at_rest = true;
+    swing.xy_end_phase = 1.0;
+    stance_trust.ramp_in_s = 0.013558874387057582;
+    stance_trust.ramp_out_s = 0.023451338230918273;
+    thoc.kp_posture = {32.46668472170834, 32.46668472170834, 118.45108468950814};
+    thoc.kd_posture = {6.2742829687442265, 6.2742829687442265, 11.984354596249277};
+    thoc.kp_height = 498.22240260481385;
+    thoc.kd_height = 27.81971154209491;
+    thoc.kp_swing = {321.26097552159337, 321.26097552159337, 128.50439020863735, 107.08699184053113};
+    thoc.kd_swing = {35.09365335990939, 35.09365335990939, 22.195175206746892, 20.2613302141911};
+    estimator.base.kin_velocity_sigma_mps = 0.061506504361314815;
+    contact_force.momentum_observer_gain_per_s = 117.27114375536678;
+    min_step_width_m = 0.09942082528277459;
+    touchdown_clearance_m = 0.02;
+    ground_contact_clearance_m = 0.011009724515031207;
     stance_trust_from_contact_force = false;
+    plan_next_while_swinging = true;
   }
 
   LowerLayer lower_layer = LowerLayer::kThoc;

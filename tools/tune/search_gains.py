@@ -32,9 +32,9 @@ SPACE = {
     "swing.touchdown_speed_mps": (0.2, 0.8, False),
     "swing.step_height_m": (0.08, 0.18, False),
     "swing.replan_freeze_phase": (0.5, 0.95, False),
-    "thoc.kp_swing_xyz": (200.0, 1500.0, True),
+    "thoc.kp_swing_xyz": (100.0, 1500.0, True),
     "thoc.swing_damping_ratio": (0.5, 1.2, False),
-    "thoc.kp_swing_z_ratio": (0.7, 5.0, True),
+    "thoc.kp_swing_z_ratio": (0.25, 5.0, True),
     "thoc.kp_posture_rp": (20.0, 150.0, True),
     "thoc.kp_posture_yaw": (20.0, 150.0, True),
     "thoc.posture_damping_ratio": (0.3, 1.0, False),
@@ -44,11 +44,11 @@ SPACE = {
     "foot_placement.k_raibert_lateral_s": (0.0, 0.25, False),
     "foot_placement.k_integral": (0.0, 0.15, False),
     "gait.swing_duration_s": (0.18, 0.25, False),
-    "gait.contact_on_N": (40.0, 120.0, False),
+    "gait.contact_on_N": (40.0, 200.0, False),
     "gait.early_touchdown_phase": (0.5, 0.9, False),
     "contact_force.momentum_observer_gain_per_s": (20.0, 300.0, True),
-    "stance_trust.ramp_in_s": (0.01, 0.08, False),
-    "stance_trust.ramp_out_s": (0.01, 0.08, False),
+    "stance_trust.ramp_in_s": (0.0, 0.08, False),
+    "stance_trust.ramp_out_s": (0.0, 0.08, False),
     "estimator.base.kin_velocity_sigma_mps": (0.02, 0.2, True),
     "min_step_width_m": (0.08, 0.2, False),
     "mu": (0.3, 0.5, False),
@@ -56,7 +56,8 @@ SPACE = {
     "ground_contact_clearance_m": (-0.005, 0.012, False),  # < 0: only a foot below the stance foot
     "stance_trust_from_contact_force": (0.0, 1.0, False),  # > 0.5: true
     "fz_max_N": (600.0, 1200.0, False),
-    "foot_placement.max_step_m": (0.3, 0.45, False),
+    "foot_placement.max_step_m": (0.12, 0.45, False),
+    "foot_placement.max_lateral_step_m": (0.12, 0.45, False),
     "gait.late_touchdown_max_s": (0.03, 0.12, False),
     "plan_next_while_swinging": (0.0, 1.0, False),  # > 0.5: true
     "swing.start_at_rest": (0.0, 1.0, False),  # > 0.5: true
@@ -107,7 +108,8 @@ def settings_yaml(p):
         f"late_touchdown_max_s: {p['gait.late_touchdown_max_s']!r}}}",
         f"foot_placement: {{k_raibert_s: {p['foot_placement.k_raibert_s']!r}, "
         f"k_raibert_lateral_s: {p['foot_placement.k_raibert_lateral_s']!r}, "
-        f"k_integral: {p['foot_placement.k_integral']!r}, max_step_m: {p['foot_placement.max_step_m']!r}}}",
+        f"k_integral: {p['foot_placement.k_integral']!r}, max_step_m: {p['foot_placement.max_step_m']!r}, "
+        f"max_lateral_step_m: {p['foot_placement.max_lateral_step_m']!r}}}",
         f"swing: {{step_height_m: {p['swing.step_height_m']!r}, "
         f"replan_freeze_phase: {p['swing.replan_freeze_phase']!r}, "
         f"touchdown_speed_mps: {p['swing.touchdown_speed_mps']!r}, start_at_rest: {flag(p['swing.start_at_rest'])}, "

@@ -253,7 +253,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"mpc::validate", "mpc:\n  horizon_prediction: 2\n  horizon_control: 3\n",
                 {"mpc: MpcSettings.horizon_control", "1..horizon_prediction"}},
         BadCase{"gait::validate", "gait:\n  contact_on_N: 20\n  contact_off_N: 25\n", {"gait: GaitSettings.contact_on_N"}},
-        BadCase{"thoc::validate", "thoc:\n  fz_min_N: 700\n", {"thoc: ThocSettings.fz_min_N"}},
+        BadCase{"thoc::validate", "thoc:\n  fz_min_N: 5000\n", {"thoc: ThocSettings.fz_min_N"}},
         BadCase{"estimation validate", "estimator:\n  orientation:\n    initial_gyro_bias_B: [0.5, 0, 0]\n",
                 {"estimator.orientation: OrientationFilterSettings.initial_gyro_bias_B"}},
         BadCase{"contact force validate", "contact_force:\n  contact_off_N: 100\n", {"contact_force: ContactForceSettings.contact_off_N"}},

@@ -90,10 +90,10 @@ TEST(ClosedLoop, SteppingInPlaceHydraulicKalmanFilter) {
   ASSERT_EQ(sc.plant.actuator, ActuatorKind::kHydraulic);
   const SilResult r = run_sil(sc, options());
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
-  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.01);  // measured 0.750
-  EXPECT_GT(r.metrics.height_min_m, 0.74);           // 0.749
-  EXPECT_LT(r.metrics.roll_abs_max_rad, 0.1);        // 0.019-0.021 (seeds 1-3)
-  EXPECT_LT(r.metrics.pitch_abs_max_rad, 0.2);       // 0.065-0.074: the passive-ankle stance pitches
+  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.01);  // measured 0.755 (seeds 1-5)
+  EXPECT_GT(r.metrics.height_min_m, 0.74);           // 0.752
+  EXPECT_LT(r.metrics.roll_abs_max_rad, 0.1);        // 0.021-0.028
+  EXPECT_LT(r.metrics.pitch_abs_max_rad, 0.2);       // 0.014-0.018: the passive-ankle stance pitches
 }
 
 TEST(ClosedLoop, WalksAtOneMetrePerSecondHydraulicKalmanFilter) {
@@ -101,15 +101,15 @@ TEST(ClosedLoop, WalksAtOneMetrePerSecondHydraulicKalmanFilter) {
   const SilResult r = run_sil(sc, options());
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
   EXPECT_GE(r.metrics.max_tracked_speed_mps, 0.95);    // measured 1.00 (the whole command)
-  EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 1.0, 0.1); // 1.008-1.014 (seeds 1-3)
+  EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 1.0, 0.1); // 0.990-0.996 (seeds 1-5)
   EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);
 }
 
 // Paper case A shortened to 1.5 m/s (config/scenarios/paper_case_a_short.yaml), asserting the
 // issue's case A thresholds at this speed: no fall, tracked to the full command (the 1 s mean
 // within 0.15 m/s of it throughout), last-2 s mean within 0.1 m/s of it, height 0.75 +- 0.02 m,
-// |roll| <= 0.05 rad. Measured on seeds 1-3: tracked 1.5, last 2 s 1.500-1.513 m/s, height mean
-// 0.748-0.749 m (min 0.744), |roll| <= 0.024 rad.
+// |roll| <= 0.05 rad. Measured on seeds 1-5: tracked 1.5, last 2 s 1.486-1.499 m/s, height mean
+// 0.753-0.754 m (min 0.749), |roll| <= 0.023 rad.
 TEST(ClosedLoop, PaperCaseAShortHydraulicKalmanFilter) {
   const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_a_short.yaml"));
   const SilResult r = run_sil(sc, options());
@@ -123,43 +123,33 @@ TEST(ClosedLoop, PaperCaseAShortHydraulicKalmanFilter) {
 
 // Paper case A in full (0 -> 2.5 m/s in 15 s): the robot falls before the paper's 2.5 m/s
 // (docs/results.md), so the fall is not asserted; asserted is the speed reached today, as a
-// regression guard: tracked to 2.09-2.14 m/s and up past 10.5 s on seeds 1-3 (command 2.1 m/s).
+// regression guard: tracked to 2.18-2.23 m/s and up past 10.9 s on seeds 1-5 (command 2.2 m/s).
 TEST(ClosedLoop, PaperCaseAReachesTwoMetresPerSecondHydraulicKalmanFilter) {
   const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_a.yaml"));
   const SilResult r = run_sil(sc, options());
-  EXPECT_GE(r.metrics.max_tracked_speed_mps, 2.0);
-  EXPECT_GE(r.metrics.fall_time_s.value_or(sc.duration_s), 10.0);
+  EXPECT_GE(r.metrics.max_tracked_speed_mps, 2.1);
+  EXPECT_GE(r.metrics.fall_time_s.value_or(sc.duration_s), 10.5);
   EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);  // 0.748
 }
 
-// Paper case B (config/scenarios/paper_case_b.yaml): the 30 N s +x push is survived and the
-// commanded speed regained within the paper's 3 s (measured 1.08-1.15 s, seeds 1-3); the
-// 57.5 N s lateral push that follows still fells the robot (docs/results.md), so the run's fall
-// is not asserted.
-TEST(ClosedLoop, PaperCaseBForwardPushHydraulicKalmanFilter) {
+// Paper case B (config/scenarios/paper_case_b.yaml), asserting the issue's case B thresholds:
+// all three pushes (30 N s +x, 57.5 N s +y, 75 N s -z at 1 m/s) survived, no fall, and the
+// commanded speed regained within the paper's 3 s of each. Measured on seeds 1-5: no fall,
+// recovery 0.8 / 1.0-1.3 / 0.8-1.1 s.
+TEST(ClosedLoop, PaperCaseBHydraulicKalmanFilter) {
   const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_b.yaml"));
   const SilResult r = run_sil(sc, options());
-  ASSERT_EQ(r.metrics.disturbances.size(), 3u);
-  const DisturbanceOutcome& push_x = r.metrics.disturbances[0];
-  EXPECT_NEAR(push_x.disturbance.impulse_Ns(), 30.0, 1e-9);
-  EXPECT_TRUE(push_x.survived);
-  ASSERT_TRUE(push_x.recovery_s.has_value());
-  EXPECT_LE(*push_x.recovery_s, 3.0);
-}
-
-// The push-robust alternative tuning (config/controller/hydraulic_push_robust.yaml): all three
-// pushes of case B survived with no fall (seeds 1-3); it walks at 0.4-0.5 m/s, so the commanded
-// 1 m/s is not regained and recovery is not asserted.
-TEST(ClosedLoop, PaperCaseBAllPushesSurvivedPushRobustSettings) {
-  const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_b.yaml"));
-  SilOptions o = options();
-  o.controller = controller::load_controller_settings(test::source_path("config/controller/hydraulic_push_robust.yaml"));
-  const SilResult r = run_sil(sc, o);
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
   ASSERT_EQ(r.metrics.disturbances.size(), 3u);
-  for (const DisturbanceOutcome& d : r.metrics.disturbances)
-    EXPECT_TRUE(d.survived) << "push of " << d.disturbance.impulse_Ns() << " N s at " << d.disturbance.t0_s << " s";
-  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);  // measured 0.751
+  const double impulses_Ns[3] = {30.0, 57.5, 75.0};
+  for (int k = 0; k < 3; ++k) {
+    const DisturbanceOutcome& d = r.metrics.disturbances[k];
+    EXPECT_NEAR(d.disturbance.impulse_Ns(), impulses_Ns[k], 1e-9);
+    EXPECT_TRUE(d.survived) << "push of " << impulses_Ns[k] << " N s";
+    ASSERT_TRUE(d.recovery_s.has_value()) << "push of " << impulses_Ns[k] << " N s: speed not regained";
+    EXPECT_LE(*d.recovery_s, 3.0) << "push of " << impulses_Ns[k] << " N s";
+  }
+  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);
 }
 
 // Lockstep runs are deterministic: the same scenario twice gives bit-identical
@@ -185,7 +175,7 @@ plant: {actuator: hydraulic, seed: 7}
 
 // plan_next_while_swinging: in single support the stance leg's foothold is planned ahead (eq. 17
 // at its coming touchdown, ~0.1 m or more ahead of where it stands when walking at 0.5 m/s), so
-// its swing starts toward it; off (the default), a stance leg's foothold is its own contact point.
+// its swing starts toward it (the default); off, a stance leg's foothold is its own contact point.
 TEST(ClosedLoop, StanceLegFootholdIsPlannedAheadWithPlanNextWhileSwinging) {
   const Scenario sc = parse_scenario(R"(
 name: plan_next

@@ -1,9 +1,9 @@
 # The controller-settings search (tools/tune/search_gains.py, docs/controller.md "Tuning").
 # Smoke test: the shipped defaults, as the search's centre, score what they scored when they
-# were chosen on seed 1 (1.488: stepping, the 1 m/s walk and case A to 1.5 m/s without a fall and
-# tracked, case B's first push survived).
+# were chosen on seed 1 (1.75: stepping, the 1 m/s walk and case A to 1.5 m/s without a fall and
+# tracked, all three case B pushes survived without a fall).
 add_test(NAME tune_search_smoke
   COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/tune/search_gains.py --build ${CMAKE_BINARY_DIR}
           --out ${CMAKE_CURRENT_BINARY_DIR}/smoke --candidates 1 --seeds 1 --jobs 1
-          --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 1.45)
+          --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 1.7)
 set_tests_properties(tune_search_smoke PROPERTIES LABELS "tools;closed_loop" TIMEOUT 300)
