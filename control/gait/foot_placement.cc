@@ -14,15 +14,15 @@ FootPlacement plan_foothold(const FootPlacementSettings& s, const FootPlacementI
   // Eq. 17 term by term (all W).
   out.hip_W = in.p_WB_W + std::max(in.t_to_touchdown_s, 0.0) * v_b + in.R_WB * in.p_BH_B;
   out.neutral_W = 0.5 * in.t_stance_s * v_b;
+  // Heading-frame axes (W): the Raibert gains and the step ellipse act along and across them.
+  const Eigen::Vector3d e_x(std::cos(in.heading_rad), std::sin(in.heading_rad), 0.0), e_y(-e_x.y(), e_x.x(), 0.0);
   // Raibert term with its gain per heading-frame axis: k_x along the heading, k_y across
   // (equal gains: eq. 17's k (v_b - v_b_des) as written).
   const Eigen::Vector3d dv = v_b - v_des;
-  if (s.k_raibert_lateral_s == s.k_raibert_s) {
+  if (s.k_raibert_lateral_s == s.k_raibert_s)
     out.raibert_W = s.k_raibert_s * dv;
-  } else {
-    const Eigen::Vector3d e_x(std::cos(in.heading_rad), std::sin(in.heading_rad), 0.0), e_y(-e_x.y(), e_x.x(), 0.0);
+  else
     out.raibert_W = s.k_raibert_s * dv.dot(e_x) * e_x + s.k_raibert_lateral_s * dv.dot(e_y) * e_y;
-  }
   out.yaw_W = 0.5 * std::sqrt(std::max(in.height_m, 0.0) / s.gravity_mps2) * v_b.cross(w_z);
   out.integral_W = Eigen::Vector3d(in.integral_offset_W.x(), in.integral_offset_W.y(), 0.0);
 
@@ -36,8 +36,7 @@ FootPlacement plan_foothold(const FootPlacementSettings& s, const FootPlacementI
     }
   } else {
     // Heading-frame ellipse (x / a)^2 + (y / b)^2 <= 1, a along the heading: scale radially onto it.
-    const Eigen::Vector2d e_x(std::cos(in.heading_rad), std::sin(in.heading_rad));
-    const double x = offset.dot(e_x), y = e_x.x() * offset.y() - e_x.y() * offset.x();
+    const double x = offset.dot(e_x.head<2>()), y = offset.dot(e_y.head<2>());
     const double r = std::hypot(x / s.max_step_m, y / s.max_lateral_step_m);
     if (r > 1.0) {
       offset /= r;

@@ -96,14 +96,13 @@ void SwingTrajectory::shape(double u, double m_r, const Eigen::Vector3d& mask, E
 
 SwingPoint SwingTrajectory::evaluate(double m) const {
   m = std::clamp(m, 0.0, 1.0);
-  const double u_xy = xy_phase(m);
   Eigen::Vector3d x, dx, ddx;
   if (settings_.xy_end_phase == 1.0) {  // one clock (u_xy = m)
     shape(m, m_replan_, Eigen::Vector3d::Ones(), x, dx, ddx);
   } else {
     // x-y on its own clock: the x-y shape at u = m / e (chain rule du/dm = 1/e, 0 after e), z at m.
     Eigen::Vector3d xz, dxz, ddxz;
-    shape(u_xy, u_replan_xy_, Eigen::Vector3d(1.0, 1.0, 0.0), x, dx, ddx);
+    shape(xy_phase(m), u_replan_xy_, Eigen::Vector3d(1.0, 1.0, 0.0), x, dx, ddx);
     shape(m, m_replan_, Eigen::Vector3d(0.0, 0.0, 1.0), xz, dxz, ddxz);
     const double g = xy_rate(m);
     dx.head<2>() *= g;
