@@ -7,3 +7,12 @@ add_test(NAME tune_search_smoke
           --out ${CMAKE_CURRENT_BINARY_DIR}/smoke --candidates 1 --seeds 1 --jobs 1
           --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 1.7)
 set_tests_properties(tune_search_smoke PROPERTIES LABELS "tools;closed_loop" TIMEOUT 300)
+
+# The hill climb around it (tools/tune/hill_climb.py): one round of two candidates from the shipped
+# defaults keeps at least their score (the centre is a round's candidate 0).
+add_test(NAME tune_hill_climb_smoke
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/tune/hill_climb.py --build ${CMAKE_BINARY_DIR}
+          --out ${CMAKE_CURRENT_BINARY_DIR}/climb_smoke --rounds 1 --candidates 2 --require-no-fall
+          --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 1.7
+          -- --seeds 1 --jobs 1)
+set_tests_properties(tune_hill_climb_smoke PROPERTIES LABELS "tools;closed_loop" TIMEOUT 300)
