@@ -251,21 +251,25 @@ void write_report(const std::string& dir, const Scenario& sc, const SilResult& r
 void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot write");
+  // One column per hydraulic joint, in robot::kHydraulicJointNames order: "<prefix>_<joint>".
+  auto joint_columns = [&](const char* prefix, const char* sep_after) {
+    for (std::size_t i = 0; i < robot::kHydraulicJointNames.size(); ++i)
+      out << prefix << '_' << robot::kHydraulicJointNames[i]
+          << (i + 1 < robot::kHydraulicJointNames.size() ? "," : sep_after);
+  };
   out << "t_s,vx_cmd_mps,vy_cmd_mps,wz_cmd_radps,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,vx_mps,vy_mps,vz_mps,"
          "vx_est_mps,vy_est_mps,z_est_m,roll_est_rad,pitch_est_rad,yaw_est_rad,"
          "fz_true_l_N,fz_true_r_N,fx_true_l_N,fx_true_r_N,fy_true_l_N,fy_true_r_N,"
          "mpc_tz_l,mpc_fx_l,mpc_fy_l,mpc_fz_l,mpc_tz_r,mpc_fx_r,mpc_fy_r,mpc_fz_r,"
-         "tot_tz_l,tot_fx_l,tot_fy_l,tot_fz_l,tot_tz_r,tot_fx_r,tot_fy_r,tot_fz_r,"
-         "tau_l_hip_yaw,tau_l_hip_roll,tau_l_hip_pitch,tau_l_knee,tau_r_hip_yaw,tau_r_hip_roll,tau_r_hip_pitch,"
-         "tau_r_knee,stance_l,stance_r,fz_est_l_N,fz_est_r_N,"
+         "tot_tz_l,tot_fx_l,tot_fy_l,tot_fz_l,tot_tz_r,tot_fx_r,tot_fy_r,tot_fz_r,";
+  joint_columns("tau", ",");
+  out << "stance_l,stance_r,fz_est_l_N,fz_est_r_N,"
          "ankle_x_l,ankle_y_l,ankle_z_l,ankle_x_r,ankle_y_r,ankle_z_r,hold_x_l,hold_y_l,hold_z_l,hold_x_r,hold_y_r,hold_z_r,"
          "res_l1,res_l2,res_l3,res_l4,res_l5,res_l6,sw_x_l,sw_y_l,sw_z_l,sw_x_r,sw_y_r,sw_z_r,"
-         "vkin_x_l,vkin_y_l,vkin_z_l,vkin_x_r,vkin_y_r,vkin_z_r,fz_toe_l,fz_toe_r,fz_heel_l,fz_heel_r,"
-         "taum_l_hip_yaw,taum_l_hip_roll,taum_l_hip_pitch,taum_l_knee,taum_r_hip_yaw,taum_r_hip_roll,"
-         "taum_r_hip_pitch,taum_r_knee,"
-         "qd_l_hip_yaw,qd_l_hip_roll,qd_l_hip_pitch,qd_l_knee,qd_r_hip_yaw,qd_r_hip_roll,qd_r_hip_pitch,qd_r_knee,"
-         "spool_l_hip_yaw,spool_l_hip_roll,spool_l_hip_pitch,spool_l_knee,spool_r_hip_yaw,spool_r_hip_roll,"
-         "spool_r_hip_pitch,spool_r_knee\n";
+         "vkin_x_l,vkin_y_l,vkin_z_l,vkin_x_r,vkin_y_r,vkin_z_r,fz_toe_l,fz_toe_r,fz_heel_l,fz_heel_r,";
+  joint_columns("taum", ",");
+  joint_columns("qd", ",");
+  joint_columns("spool", "\n");
   char buf[64];
   auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, "%.6g,", v);
