@@ -74,6 +74,8 @@ gait:
   stance_duration_s: 0.23300822899560292
   # swing phase from which a contact ends the swing early (before: scuff, ignored)
   early_touchdown_phase: 0.6967552900222613
+  # swing phase at which touchdown is expected (contact prediction, lift-off timing, eq. 17 timing; not in the paper); 1: the nominal end
+  expected_touchdown_phase: 1
   # s, longest wait for contact past the nominal swing end before stance is forced
   late_touchdown_max_s: 0.08080405151594534
   # N, estimated f_z above which a swing foot is in contact

@@ -167,6 +167,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "s, stance duration of one leg, >= swing; double support (stance - swing) / 2 after touchdown"),
       field("gait.early_touchdown_phase", g.early_touchdown_phase, kUnit,
             "swing phase from which a contact ends the swing early (before: scuff, ignored)"),
+      field("gait.expected_touchdown_phase", g.expected_touchdown_phase, open_closed(0.0, 1.0),
+            "swing phase at which touchdown is expected (contact prediction, lift-off timing, eq. 17 timing; not in the paper); 1: the nominal end"),
       field("gait.late_touchdown_max_s", g.late_touchdown_max_s, kNonNegative,
             "s, longest wait for contact past the nominal swing end before stance is forced"),
       field("gait.contact_on_N", g.contact_on_N, kNonNegative, "N, estimated f_z above which a swing foot is in contact"),

@@ -64,7 +64,10 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
   const gait::GaitState& g = gait.state();
   if (walking) v_error_integral_.update(s.foot_placement, b.v_WB_W, v_des, dt);
   else v_error_integral_.reset();
-  const double t_stance = s.gait.stance_duration_s;
+  // Expected timing: swings end at expected_touchdown_phase (gait settings), and a stance, the
+  // other leg's swing plus the double supports, is shorter by as much.
+  const double T_sw = gait.expected_swing_duration_s();
+  const double t_stance = s.gait.stance_duration_s - s.gait.swing_duration_s + T_sw;
   for (int f = 0; f < kNumFeet; ++f) {
     const bool swinging = g.legs[f].phase == gait::LegPhase::kSwing;
     // The leg that lifts off next: in double support the scheduler's next leg; in single support
@@ -92,8 +95,7 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
       fp.t_stance_s = t_stance;
       fp.stance_plane_z_m = p_plane.z() - s.sole_height_m;
       fp.integral_offset_W = v_error_integral_.offset_W(s.foot_placement);
-      // Nominal touchdown: the rest of this swing, or lift-off then a whole swing.
-      const double T_sw = s.gait.swing_duration_s;
+      // Expected touchdown: the rest of this swing, or lift-off then a whole swing.
       if (s.foot_placement_predict_touchdown)
         fp.t_to_touchdown_s = swinging ? std::max(T_sw - g.legs[f].time_in_phase_s, 0.0)
                                        : std::min(gait.time_to_liftoff_s(f), T_sw) + T_sw;

@@ -15,6 +15,8 @@ void validate(const GaitSettings& s) {
   if (!(s.stance_duration_s >= s.swing_duration_s)) fail("stance_duration_s", ">= swing_duration_s");
   if (!(s.early_touchdown_phase >= 0.0 && s.early_touchdown_phase <= 1.0))
     fail("early_touchdown_phase", "in [0, 1]");
+  if (!(s.expected_touchdown_phase > 0.0 && s.expected_touchdown_phase <= 1.0))
+    fail("expected_touchdown_phase", "in (0, 1]");
   if (!(s.late_touchdown_max_s >= 0.0)) fail("late_touchdown_max_s", ">= 0 s");
   if (!(s.contact_off_N >= 0.0)) fail("contact_off_N", ">= 0 N");
   if (!(s.contact_on_N > s.contact_off_N)) fail("contact_on_N", "> contact_off_N");
@@ -34,6 +36,10 @@ void GaitScheduler::reset() {
 
 double GaitScheduler::double_support_duration_s() const {
   return 0.5 * (settings_.stance_duration_s - settings_.swing_duration_s);
+}
+
+double GaitScheduler::expected_swing_duration_s() const {
+  return settings_.expected_touchdown_phase * settings_.swing_duration_s;
 }
 
 void GaitScheduler::lift_off(int leg) {
@@ -106,16 +112,16 @@ double GaitScheduler::time_to_liftoff_s(int leg) const {
   if (state_.mode != GaitMode::kWalk) return std::numeric_limits<double>::infinity();
   const double T_ds = double_support_duration_s();
   if (state_.swing_leg >= 0)  // the other leg swings: its touchdown, then double support
-    return std::max(settings_.swing_duration_s - state_.legs[state_.swing_leg].time_in_phase_s, 0.0) + T_ds;
+    return std::max(expected_swing_duration_s() - state_.legs[state_.swing_leg].time_in_phase_s, 0.0) + T_ds;
   const double ds_left = std::max(T_ds - state_.double_support_s, 0.0);
   if (state_.next_swing_leg == leg) return ds_left;
-  return ds_left + settings_.swing_duration_s + T_ds;  // after the other leg's whole swing
+  return ds_left + expected_swing_duration_s() + T_ds;  // after the other leg's whole swing
 }
 
 void GaitScheduler::predict_contacts(double dt_s, int n_steps, ContactSchedule& out) const {
   n_steps = std::clamp(n_steps, 0, kMaxHorizonSteps);
   out.steps = n_steps;
-  const double T_sw = settings_.swing_duration_s;
+  const double T_sw = expected_swing_duration_s();
   const double T_ds = double_support_duration_s();
   const bool walking = state_.mode == GaitMode::kWalk;
   constexpr double kEps = 1e-9;

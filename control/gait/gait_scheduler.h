@@ -65,15 +65,19 @@ class GaitScheduler {
   const GaitState& update(double dt_s, const std::array<double, kNumFeet>& fz_est_N,
                           const std::array<bool, kNumFeet>& at_ground = {false, false});
 
-  /// Nominal contact prediction from the current state over n_steps of dt_s (<= kMaxHorizonSteps):
-  /// step 0 is the current state, later steps follow the nominal timing. Real-time safe.
+  /// Contact prediction from the current state over n_steps of dt_s (<= kMaxHorizonSteps):
+  /// step 0 is the current state, later steps follow the nominal timing with
+  /// swings of expected_swing_duration_s. Real-time safe.
   void predict_contacts(double dt_s, int n_steps, ContactSchedule& out) const;
 
   const GaitState& state() const { return state_; }
   const GaitSettings& settings() const { return settings_; }
   /// Double-support duration after each touchdown (s): (stance - swing) / 2.
   double double_support_duration_s() const;
-  /// Nominal time until `leg` lifts off (s) on the current timing: 0 for a leg in swing,
+  /// Expected swing duration (s): expected_touchdown_phase * swing_duration_s.
+  double expected_swing_duration_s() const;
+  /// Expected time until `leg` lifts off (s) on the current timing (swings of
+  /// expected_swing_duration_s): 0 for a leg in swing,
   /// +infinity when standing. A late swing of the other leg counts as ending now. Real-time safe.
   double time_to_liftoff_s(int leg) const;
 

@@ -14,6 +14,11 @@ struct GaitSettings {
   /// Touchdown is accepted early from this swing phase on (m in [0, 1]); before it a contact
   /// reading is taken as a scuff and ignored.
   double early_touchdown_phase = 0.5;
+  /// Swing phase at which the foot is expected to land, (0, 1] (planning only, not in the paper):
+  /// the predicted contact schedule, time_to_liftoff_s and the foot placement's timing take a
+  /// swing to last expected_touchdown_phase * swing_duration_s. Below 1 when touchdown is
+  /// regularly detected early (kinematic contact); 1: the nominal timing.
+  double expected_touchdown_phase = 1.0;
   /// Longest wait past the nominal swing end for contact (s); the leg keeps extending
   /// downward meanwhile, then stance is forced (late touchdown). >= 0.
   double late_touchdown_max_s = 0.08;

@@ -201,6 +201,38 @@ TEST(GaitScheduler, PredictedScheduleFollowsTheNominalTiming) {
   }
 }
 
+TEST(GaitScheduler, ExpectedTouchdownPhaseShortensThePlannedSwingsOnly) {
+  GaitSettings s;
+  s.stance_duration_s = 0.35;       // 50 ms double support after each touchdown
+  s.expected_touchdown_phase = 0.6;  // swings planned to last 0.15 s of the nominal 0.25 s
+  GaitScheduler g(s);
+  EXPECT_NEAR(g.expected_swing_duration_s(), 0.15, 1e-12);
+  g.set_mode(GaitMode::kWalk);
+  Ground ground;  // contact at the nominal end: the swing itself still lasts 0.25 s
+  run(g, ground, 0.15);
+  ASSERT_EQ(g.state().swing_leg, kLeft);
+  ASSERT_NEAR(g.state().legs[kLeft].time_in_phase_s, 0.10, 1e-9);
+  EXPECT_NEAR(g.state().legs[kLeft].swing_phase, 0.10 / 0.25, 1e-9);  // eq. 18's phase unchanged
+  // Right lifts off after the rest of the expected swing (0.05 s) and one double support.
+  EXPECT_NEAR(g.time_to_liftoff_s(kRight), 0.05 + 0.05, 1e-9);
+  ContactSchedule c;
+  g.predict_contacts(0.01, 30, c);
+  // Left lands in 0.05 s, double support to 0.10 s, then right swings for 0.15 s to 0.25 s.
+  for (int j = 0; j < 30; ++j) {
+    const double t = j * 0.01;
+    EXPECT_EQ(c.stance[j][kLeft], !(t < 0.05 - 1e-9)) << j;
+    EXPECT_EQ(c.stance[j][kRight], !(t >= 0.10 - 1e-9 && t < 0.25 - 1e-9)) << j;
+  }
+  // Past the expected touchdown the swing is expected to end now; the nominal end still holds.
+  run(g, ground, 0.10);
+  ASSERT_EQ(g.state().swing_leg, kLeft);
+  EXPECT_NEAR(g.time_to_liftoff_s(kRight), 0.05, 1e-9);
+  const std::vector<Event> ev = run(g, ground, 0.06);
+  ASSERT_FALSE(ev.empty());
+  EXPECT_EQ(ev[0].leg, kLeft);
+  EXPECT_NEAR(ev[0].t, 0.05, kDt + 1e-9);  // touchdown at the nominal 0.25 s: 0.05 s into this run
+}
+
 TEST(GaitScheduler, InvalidSettingsNameTheField) {
   GaitSettings s;
   s.swing_duration_s = 0.3;  // paper: at most 0.25 s
@@ -210,6 +242,9 @@ TEST(GaitScheduler, InvalidSettingsNameTheField) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("swing_duration_s"), std::string::npos);
   }
+  s = GaitSettings{};
+  s.expected_touchdown_phase = 0.0;  // in (0, 1]
+  EXPECT_THROW(GaitScheduler{s}, std::invalid_argument);
 }
 
 }  // namespace
