@@ -3,6 +3,7 @@
 // config/controller/*.yaml by load_controller_settings). Units SI.
 #include <Eigen/Core>
 
+#include "control/controller/posture_integral.h"
 #include "control/estimation/contact_force_estimator.h"
 #include "control/estimation/state_estimator.h"
 #include "control/gait/foot_placement.h"
@@ -121,6 +122,7 @@ struct ControllerSettings {
   gait::SwingSettings swing;
   gait::StanceRampSettings stance_trust;  ///< gait timing -> estimator stance weight
   thoc::ThocSettings thoc;
+  PostureIntegralSettings posture_integral;  ///< roll/pitch integral into THOC's eq. 24 (mpc_thoc only)
   LmpcSettings lmpc;
   AnkleMotorSettings ankle;
   estimation::StateEstimatorSettings estimator;

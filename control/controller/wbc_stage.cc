@@ -23,6 +23,7 @@ WbcStage::WbcStage(const model::Model& model, const ControllerSettings& settings
 
 void WbcStage::reset() {
   gait_.reset();
+  posture_integral_.reset();
   out_ = TorqueCommand{};
 }
 
@@ -90,6 +91,15 @@ const TorqueCommand& WbcStage::update(const EstimatedState& est, const MpcPlan& 
   }
   in_.f_mpc = plan.f_mpc;
   in_.base = plan.base;
+  // Roll/pitch integral as a feedforward of eq. 24 (the desired roll and pitch are 0).
+  const PostureIntegralSettings& pi = settings_.posture_integral;
+  if (posture_integral_.active(pi)) {
+    const Eigen::Vector3d& rpy = est.base.rpy_rad;
+    posture_integral_.update(pi, Eigen::Vector2d(-rpy.x(), -rpy.y()), dt_s);
+    const double c = std::cos(rpy.z()), sn = std::sin(rpy.z());
+    const Eigen::Vector3d w_H = posture_integral_.wdot_H(pi);
+    in_.base.wdot_WB_W_des += Eigen::Vector3d(c * w_H.x() - sn * w_H.y(), sn * w_H.x() + c * w_H.y(), 0.0);
+  }
 
   // Whole-body model at the estimate.
   model_state_from_estimate(est, q_, u_);

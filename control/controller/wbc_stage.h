@@ -6,6 +6,7 @@
 #include <array>
 
 #include "control/controller/controller_settings.h"
+#include "control/controller/posture_integral.h"
 #include "control/controller/stage_types.h"
 #include "control/gait/gait_scheduler.h"
 #include "control/gait/swing_trajectory.h"
@@ -41,6 +42,7 @@ class WbcStage {
   gait::GaitScheduler gait_;
   std::array<gait::SwingTrajectory, kNumFeet> swing_;
   thoc::Thoc thoc_;
+  PostureIntegral posture_integral_;
   thoc::ThocInput in_;
   std::array<int, kNumFeet> frame_{};
   Eigen::VectorXd q_, u_;
