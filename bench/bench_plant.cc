@@ -21,7 +21,7 @@ const robot::RobotConfig& config() {
 // Standing joint PD through the servo law (as the tests' helper): keeps contacts realistic.
 struct Stander {
   explicit Stander(const plant::PlantSim& s) : sim(s) {
-    for (const auto& a : config().actuators) servo.emplace_back(a, config().servo_law);
+    for (std::size_t i = 0; i < config().actuators.size(); ++i) servo.emplace_back(config().actuators[i], config().servo_law[i]);
   }
   plant::ActuatorCommands command() {
     const auto& r = sim.sensors();

@@ -111,7 +111,7 @@ sensors:
 
 # ---- hydraulic torque servo law (control/hydraulics/servo_law.h) --------------
 servo_law:
-  kp: 0.12                       # spool per (force error / stall force); see docs/plant.md
+  kp: {hip_yaw: 0.12, hip_roll: 0.12, hip_pitch: 0.12, knee: 0.12}  # per joint kind, left and right alike: spool per (force error / stall force); see docs/plant.md
   ki_per_s: 20.0                 # integral zero at ki/kp = 170 rad/s
   integrator_limit: 0.2
   flow_compensation: 1.0

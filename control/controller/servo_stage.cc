@@ -6,7 +6,7 @@ namespace strider::controller {
 
 ServoStage::ServoStage(const robot::RobotConfig& robot, const ControllerSettings& settings) : settings_(settings) {
   servo_.reserve(kNumJoints);
-  for (int j = 0; j < kNumJoints; ++j) servo_.emplace_back(robot.actuators[j], robot.servo_law);
+  for (int j = 0; j < kNumJoints; ++j) servo_.emplace_back(robot.actuators[j], robot.servo_law[j]);
 }
 
 void ServoStage::reset() {

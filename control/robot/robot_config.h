@@ -161,9 +161,9 @@ struct SensorSpecs {
   ImuSpec imu;
 };
 
-/// Hydraulic torque servo law gains (control/hydraulics/servo_law.h).
+/// Hydraulic torque servo law gains of one joint (control/hydraulics/servo_law.h).
 struct ServoLawParams {
-  double kp = 0.0;                       ///< spool per (force error / stall force), dimensionless
+  double kp = 0.0;                       ///< spool per (force error / stall force), dimensionless (YAML: per joint kind)
   double ki_per_s = 0.0;                 ///< integral gain on the same normalised error, 1/s
   double integrator_limit = 0.0;         ///< |integral term| bound, spool units
   double flow_compensation = 1.0;        ///< fraction of the piston-velocity flow fed forward (0..1)
@@ -178,7 +178,7 @@ struct RobotConfig {
   std::array<HydraulicActuatorParams, kNumHydraulicJoints> actuators;   ///< kHydraulicJointNames order
   std::array<FootMotorParams, kNumFootMotors> foot_motors;              ///< kFootMotorJointNames order
   SensorSpecs sensors;
-  ServoLawParams servo_law;
+  std::array<ServoLawParams, kNumHydraulicJoints> servo_law;           ///< kHydraulicJointNames order
   double standing_base_height_m = 0.75;  ///< base height of the plant's reset pose
 };
 

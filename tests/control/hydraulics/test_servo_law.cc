@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "control/hydraulics/servo_law.h"
 #include "control/robot/load_robot_config.h"
@@ -30,7 +31,8 @@ struct LoopResult {
 // actuator integrates the next 1 ms. The joint follows q(t) (blocked: constant).
 template <class Motion>
 LoopResult run_loop(int joint, double tau_des_Nm, double band_Nm, double duration_s, Motion motion,
-                    robot::ServoLawParams gains = config().servo_law) {
+                    std::optional<robot::ServoLawParams> gains_in = std::nullopt) {
+  const robot::ServoLawParams gains = gains_in.value_or(config().servo_law[joint]);
   const auto& act = config().actuators[joint];
   HydraulicServoLaw law(act, gains);
   plant::HydraulicActuator plant(act);
@@ -81,7 +83,7 @@ TEST(ServoLaw, BlockedHipYawAndRollSettle) {
 // Coulomb term flipping within 5 mm/s at each reversal: the peak error).
 TEST(ServoLaw, MovingKneeTracksTorqueAndFlowAndFrictionCompensationHelp) {
   auto motion = [](double t) { return std::pair{1.0 + 0.5 * std::sin(6.0 * t), 3.0 * std::cos(6.0 * t)}; };
-  auto gains = config().servo_law;
+  auto gains = config().servo_law[3];
   gains.flow_compensation = gains.friction_compensation = 1.0;
   const auto with = run_loop(3, 100.0, 12.0, 1.0, motion, gains);
   gains.friction_compensation = 0.0;
@@ -100,22 +102,22 @@ TEST(ServoLaw, MovingKneeTracksTorqueAndFlowAndFrictionCompensationHelp) {
 
 TEST(ServoLaw, SaturatesAtSpoolLimit) {
   const auto& act = config().actuators[3];
-  HydraulicServoLaw law(act, config().servo_law);
+  HydraulicServoLaw law(act, config().servo_law[3]);
   const double mid = 0.5 * (act.supply_pressure_Pa + act.return_pressure_Pa);
   const auto out = law.update({1e5, 1.0, 0.0, mid, mid}, 1e-3);
   EXPECT_EQ(out.status, ServoStatus::kSaturated);
-  EXPECT_DOUBLE_EQ(out.spool, config().servo_law.spool_limit);
+  EXPECT_DOUBLE_EQ(out.spool, config().servo_law[3].spool_limit);
 }
 
 TEST(ServoLaw, BadInputGivesNullSpool) {
-  HydraulicServoLaw law(config().actuators[3], config().servo_law);
+  HydraulicServoLaw law(config().actuators[3], config().servo_law[3]);
   const auto out = law.update({std::numeric_limits<double>::quiet_NaN(), 1.0, 0.0, 1e7, 1e7}, 1e-3);
   EXPECT_EQ(out.status, ServoStatus::kBadInput);
   EXPECT_EQ(out.spool, 0.0);
 }
 
 TEST(ServoLaw, UpdateDoesNotAllocate) {
-  HydraulicServoLaw law(config().actuators[3], config().servo_law);
+  HydraulicServoLaw law(config().actuators[3], config().servo_law[3]);
   test::AllocationGuard guard;
   double s = 0.0;
   for (int i = 0; i < 100; ++i) s += law.update({50.0, 1.0, 0.5, 1e7, 1e7}, 1e-3).spool;

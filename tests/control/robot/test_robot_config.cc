@@ -108,6 +108,23 @@ class BadFile : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
+TEST_F(BadFile, ServoGainPerJointKindBothSidesAndNamedWhenMissing) {
+  YAML::Node root = YAML::LoadFile(kYaml);
+  root["urdf"] = kUrdf;
+  root["servo_law"]["kp"]["knee"] = 0.31;
+  root["servo_law"]["kp"]["hip_yaw"] = 0.07;
+  const auto path = (dir_ / "robot.yaml").string();
+  std::ofstream(path) << YAML::Dump(root);
+  const RobotConfig cfg = load_robot_config(path);
+  for (int side : {0, 4}) {  // l_*, r_*
+    EXPECT_DOUBLE_EQ(cfg.servo_law[side + 0].kp, 0.07);
+    EXPECT_DOUBLE_EQ(cfg.servo_law[side + 3].kp, 0.31);
+    EXPECT_DOUBLE_EQ(cfg.servo_law[side + 3].ki_per_s, cfg.servo_law[side + 0].ki_per_s);  // shared gains
+  }
+  const auto msg = error_after([](YAML::Node& r) { r["servo_law"]["kp"].remove("hip_pitch"); });
+  EXPECT_NE(msg.find("servo_law.kp.hip_pitch: missing"), std::string::npos) << msg;
+}
+
 TEST_F(BadFile, MissingField) {
   const auto msg = error_after([](YAML::Node& r) { r["actuators"]["l_knee"]["cylinder"].remove("bore_m"); });
   EXPECT_NE(msg.find("actuators.l_knee.cylinder.bore_m: missing"), std::string::npos) << msg;

@@ -27,7 +27,7 @@ const robot::RobotConfig& config() {
 class StandingPd {
  public:
   explicit StandingPd(const PlantSim& sim) : sim_(sim) {
-    for (int i = 0; i < kNumHydraulic; ++i) servo_.emplace_back(config().actuators[i], config().servo_law);
+    for (int i = 0; i < kNumHydraulic; ++i) servo_.emplace_back(config().actuators[i], config().servo_law[i]);
   }
   ActuatorCommands command() {
     const SensorReadings& s = sim_.sensors();
