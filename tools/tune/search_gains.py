@@ -4,16 +4,18 @@
 Each candidate is a controller settings YAML (only the searched keys; the rest keep the
 compiled defaults) run through `strider-scenario run` on a suite of scenarios and sensor
 seeds; the score adds, per run, the fraction of the scenario survived, the tracked speed
-over the commanded one for walking scenarios and the share of pushes survived. Candidates
-are drawn around a centre (the defaults, or --center FILE's values) by perturbing a random
-subset of the parameters, plus some drawn uniformly from the whole range.
+over the commanded one for walking scenarios and, per push, half for surviving it and half
+for being back at the commanded speed within 3 s. Candidates are drawn around a centre (the
+defaults, or --center FILE's values) by perturbing a random subset of the parameters, plus
+some drawn uniformly from the whole range.
 
   tools/tune/search_gains.py --build build --out /tmp/tune --candidates 200
   tools/tune/search_gains.py --build build --out /tmp/tune --center tools/tune/default_center.json
 
 tools/tune/default_center.json holds the shipped defaults in this script's parameters.
 
-Writes OUT/results.jsonl (one line per candidate), OUT/cfg/N.yaml and OUT/best.yaml.
+Writes OUT/results.jsonl (one line per candidate), OUT/cfg/N.yaml (controller settings),
+OUT/cfg/N_robot.yaml (the robot config with the servo-law gains), OUT/best.yaml and OUT/best_robot.yaml.
 Lockstep runs are deterministic: a candidate's score is reproducible bit for bit.
 """
 import argparse
@@ -43,9 +45,10 @@ SPACE = {
     "foot_placement.k_raibert_s": (0.0, 0.25, False),
     "foot_placement.k_raibert_lateral_s": (0.0, 0.25, False),
     "foot_placement.k_integral": (0.0, 0.15, False),
-    "gait.swing_duration_s": (0.18, 0.25, False),
+    "gait.swing_duration_s": (0.15, 0.25, False),
     "gait.contact_on_N": (40.0, 200.0, False),
     "gait.early_touchdown_phase": (0.5, 0.9, False),
+    "gait.expected_touchdown_phase": (0.65, 1.0, False),
     "contact_force.momentum_observer_gain_per_s": (20.0, 300.0, True),
     "stance_trust.ramp_in_s": (0.0, 0.08, False),
     "stance_trust.ramp_out_s": (0.0, 0.08, False),
@@ -64,7 +67,15 @@ SPACE = {
     "swing.xy_end_phase": (0.7, 1.0, False),
     "mpc.long_horizon": (0.0, 1.0, False),  # > 0.5: N_p / N_c = 10 / 3 (docs/mpc.md), else section 6's 3 / 1
     "fore_aft_mu_scale": (0.6, 1.6, False),  # mpc and thoc: |f_x| <= scale mu f_z (< 1: more lateral mu)
+    "posture_integral.ki_per_s3": (0.0, 80.0, False),  # roll and pitch
+    # Hydraulic servo law (robot config servo_law, control/hydraulics/servo_law.h): written into a
+    # copy of config/robot/strider.yaml per candidate.
+    # kp per joint kind; upper bounds: the blocked-joint step of test_servo_law rings above them.
+    "servo_law.kp_hip_yaw_roll": (0.06, 0.14, True),
+    "servo_law.kp_hip_pitch_knee": (0.08, 0.22, True),
+    "servo_law.ki_per_s": (5.0, 60.0, True),
 }
+ROBOT_YAML = os.path.join(ROOT, "config", "robot", "strider.yaml")
 
 # (scenario file, duration s, kind): kind "walk" scores tracked speed, "push" the pushes.
 # "regression": the closed-loop tests' scenarios; "paper": those and the full case A.
@@ -105,6 +116,7 @@ def settings_yaml(p):
         f"gait: {{swing_duration_s: {t_sw!r}, stance_duration_s: {t_sw!r}, "
         f"contact_on_N: {p['gait.contact_on_N']!r}, contact_off_N: {0.5 * p['gait.contact_on_N']!r}, "
         f"early_touchdown_phase: {p['gait.early_touchdown_phase']!r}, "
+        f"expected_touchdown_phase: {p.get('gait.expected_touchdown_phase', 1.0)!r}, "
         f"late_touchdown_max_s: {p['gait.late_touchdown_max_s']!r}}}",
         f"foot_placement: {{k_raibert_s: {p['foot_placement.k_raibert_s']!r}, "
         f"k_raibert_lateral_s: {p['foot_placement.k_raibert_lateral_s']!r}, "
@@ -127,8 +139,32 @@ def settings_yaml(p):
         f"  kd_swing: [{kds!r}, {kds!r}, {kdz!r}, {kds / math.sqrt(3)!r}]",
         f"estimator: {{base: {{kin_velocity_sigma_mps: {p['estimator.base.kin_velocity_sigma_mps']!r}}}}}",
         f"contact_force: {{momentum_observer_gain_per_s: {p['contact_force.momentum_observer_gain_per_s']!r}}}",
+        f"posture_integral: {{ki_per_s3: [{p['posture_integral.ki_per_s3']!r}, {p['posture_integral.ki_per_s3']!r}]}}",
     ]
     return "\n".join(lines) + "\n"
+
+
+def robot_yaml(p):
+    """config/robot/strider.yaml with the candidate's servo-law gains (and the URDF path made absolute)."""
+    out, block, found = [], False, set()
+    for line in open(ROBOT_YAML).read().splitlines():
+        if line.startswith("urdf:"):
+            line = "urdf: " + os.path.join(os.path.dirname(ROBOT_YAML), line.split(":", 1)[1].split("#")[0].strip())
+        if not line.startswith(" "):
+            block = line.startswith("servo_law:")
+        elif block:
+            key = line.split(":", 1)[0].strip()
+            if key == "kp":
+                a, b = p["servo_law.kp_hip_yaw_roll"], p["servo_law.kp_hip_pitch_knee"]
+                line = f"  kp: {{hip_yaw: {a!r}, hip_roll: {a!r}, hip_pitch: {b!r}, knee: {b!r}}}"
+                found.add(key)
+            elif f"servo_law.{key}" in p:
+                line = f"  {key}: {p[f'servo_law.{key}']!r}"
+                found.add(key)
+        out.append(line)
+    if found != {"kp", "ki_per_s"}:
+        sys.exit(f"{ROBOT_YAML}: servo_law: expected the keys kp and ki_per_s, found {sorted(found)}")
+    return "\n".join(out) + "\n"
 
 
 def draw(rng, centre, share=0.4, width=0.15):
@@ -167,11 +203,13 @@ def scenario_with_seed(src, seed, out_dir, controller=None):
 def run_candidate(args, idx, p, scenarios):
     cfg = os.path.join(args.out, "cfg", f"{idx}.yaml")
     open(cfg, "w").write(settings_yaml(p))
+    robot = os.path.join(args.out, "cfg", f"{idx}_robot.yaml")
+    open(robot, "w").write(robot_yaml(p))
     score, detail = 0.0, {}
     for path, duration, kind in scenarios:
         run_dir = os.path.join(args.out, "runs", f"{idx}_{os.path.basename(path)[:-5]}")
         subprocess.run([os.path.join(args.build, "bin", "strider-scenario"), "run", path, "--out", run_dir,
-                        "--no-plots", "--controller", cfg], capture_output=True, check=False)
+                        "--no-plots", "--controller", cfg, "--robot", robot], capture_output=True, check=False)
         try:
             r = json.load(open(os.path.join(run_dir, "report.json")))
         except (OSError, ValueError):
@@ -185,9 +223,14 @@ def run_candidate(args, idx, p, scenarios):
             score += (r["max_tracked_speed_mps"] or 0.0) / v_cmd
             detail[name + "_v"] = r["max_tracked_speed_mps"]
         if kind == "push" and r["disturbances"]:
+            # Half for surviving a push, half for being back at the commanded speed within 3 s
+            # (the issue's case B threshold).
             n = sum(1 for d in r["disturbances"] if d["survived"])
-            score += n / len(r["disturbances"])
+            back = sum(1 for d in r["disturbances"]
+                       if d["survived"] and d["recovery_s"] is not None and d["recovery_s"] <= 3.0)
+            score += 0.5 * (n + back) / len(r["disturbances"])
             detail[name + "_pushes"] = n
+            detail[name + "_back"] = back
     return idx, score / max(len(scenarios), 1), detail, p
 
 
@@ -244,6 +287,7 @@ def main():
             if score > best[0]:
                 best = (score, p)
                 open(os.path.join(args.out, "best.yaml"), "w").write(settings_yaml(p))
+                open(os.path.join(args.out, "best_robot.yaml"), "w").write(robot_yaml(p))
                 json.dump(p, open(os.path.join(args.out, "best.json"), "w"), indent=1)
     print(f"best {best[0]:.3f}: {os.path.join(args.out, 'best.yaml')}")
     if args.min_score is not None and best[0] < args.min_score:
