@@ -1,0 +1,70 @@
+// The planner's eq. 17 timing under gait.expected_touchdown_phase: with swings expected to end
+// at e T_sw, the swing leg's foothold moves back by v times the shorter time to touchdown plus
+// half the shorter stance, and the next leg's by the shorter wait and swing as well (eq. 17's
+// p_com + v t_to_touchdown and t_stance / 2 v terms; worked out by hand from the settings).
+#include "control/controller/cascade_controller.h"
+#include "control/controller/planner_stage.h"
+#include "control/robot/load_robot_config.h"
+#include "tests/support/test_paths.h"
+
+#include <gtest/gtest.h>
+
+namespace strider::controller {
+namespace {
+
+constexpr double kV = 1.0;         // m/s forward, equal to the command: no Raibert term
+constexpr double kInSwing = 0.05;  // s of the left swing done
+
+struct Footholds {
+  Eigen::Vector3d swing, next;
+};
+
+Footholds plan_with(double expected_phase) {
+  const robot::RobotConfig robot = robot::load_robot_config(test::source_path("config/robot/strider.yaml"));
+  const model::Model model = load_controller_model(robot);
+  ControllerSettings s;
+  s.gait.expected_touchdown_phase = expected_phase;
+  s.foot_placement.k_integral = 0.0;
+  s.foot_placement.max_step_m = s.foot_placement.max_lateral_step_m = 10.0;  // no clamp
+  s.min_step_width_m = 0.0;
+  s.plan_next_while_swinging = true;
+  s.foot_placement_predict_touchdown = true;
+  gait::GaitScheduler gait(s.gait);
+  gait.set_mode(gait::GaitMode::kWalk);
+  const double dt = 0.002;
+  gait.update(dt, {400.0, 400.0});  // no double support (stance = swing): left lifts off now
+  EXPECT_EQ(gait.state().swing_leg, 0);
+  for (int k = 1; k * dt < kInSwing + 1e-9; ++k) gait.update(dt, {0.0, 400.0});
+  EXPECT_NEAR(gait.state().legs[0].time_in_phase_s, kInSwing, 1e-9);
+
+  EstimatedState est;
+  est.base.p_WB = {0.0, 0.0, 0.75};
+  est.base.v_WB_W = {kV, 0.0, 0.0};
+  est.base.valid = true;
+  est.q_rad.setZero();
+  est.p_WA = {Eigen::Vector3d(0.0, 0.1, 0.06), Eigen::Vector3d(0.0, -0.1, 0.06)};
+  est.valid = true;
+  PlannerStage planner(model, s);
+  planner.reset(est);
+  MotionCommand cmd;
+  cmd.vx_mps = kV;
+  const MpcPlan& plan = planner.update(est, gait, cmd);
+  return {plan.foothold_W[0], plan.foothold_W[1]};
+}
+
+TEST(PlannerStage, ExpectedTouchdownPhaseShortensEq17sTiming) {
+  const ControllerSettings d;
+  const double T = d.gait.swing_duration_s, e = 0.6;
+  ASSERT_DOUBLE_EQ(d.gait.stance_duration_s, T);  // pure single support: stance e T when expected early
+  const Footholds nominal = plan_with(1.0), early = plan_with(e);
+  // Swing leg: t_to_touchdown T - t -> e T - t, t_stance T -> e T.
+  const double d_swing = kV * (e - 1.0) * T + 0.5 * kV * (e - 1.0) * T;
+  EXPECT_NEAR(early.swing.x() - nominal.swing.x(), d_swing, 1e-9);
+  EXPECT_NEAR(early.swing.y(), nominal.swing.y(), 1e-12);
+  // Next leg: lift-off after the rest of the expected swing, then a whole expected swing.
+  const double d_next = kV * 2.0 * (e - 1.0) * T + 0.5 * kV * (e - 1.0) * T;
+  EXPECT_NEAR(early.next.x() - nominal.next.x(), d_next, 1e-9);
+}
+
+}  // namespace
+}  // namespace strider::controller
