@@ -88,6 +88,8 @@ SUITES = {
     ],
 }
 SUITES["paper"] = SUITES["regression"] + [("config/scenarios/paper_case_a.yaml", 20.0, "walk")]
+# The two paper cases only (faster; check a result on "paper" before keeping it).
+SUITES["cases"] = [("config/scenarios/paper_case_b.yaml", 12.0, "push"), ("config/scenarios/paper_case_a.yaml", 20.0, "walk")]
 SUITES["push"] = [("config/scenarios/walk_1mps.yaml", 8.0, "walk"), ("config/scenarios/paper_case_b.yaml", 12.0, "push")]
 
 
@@ -245,6 +247,8 @@ def main():
                          "push (the 1 m/s walk and case B)")
     ap.add_argument("--center", help="JSON file with a candidate's parameters (best.json, default_center.json)")
     ap.add_argument("--uniform-share", type=float, default=0.3, help="share of candidates drawn uniformly")
+    ap.add_argument("--perturb-share", type=float, default=0.4, help="share of the parameters perturbed per candidate")
+    ap.add_argument("--perturb-width", type=float, default=0.15, help="perturbation std as a share of each range")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--rng-seed", type=int, default=1)
     ap.add_argument("--min-score", type=float, help="exit 1 if the best score is below this (smoke test)")
@@ -275,7 +279,7 @@ def main():
             jobs.append((i, dict(centre)))
             continue
         uniform = centre is None or rng.random() < args.uniform_share
-        jobs.append((i, draw(rng, None if uniform else centre)))
+        jobs.append((i, draw(rng, None if uniform else centre, args.perturb_share, args.perturb_width)))
     for _, p in jobs:
         p.update(fixed)
     best = (-1.0, None)
