@@ -200,6 +200,7 @@ void PlantSim::reset() {
   mju_zero(d->xfrc_applied, 6 * m->nbody);
   for (int i = 0; i < kNumHydraulic; ++i) d->qfrc_applied[hyd_dof_[i]] = hold[i];
   d->time = 0.0;
+  steps_ = 0;
   mj_forward(m, d);
   n_disturbances_ = 0;
   dist_force_W_.setZero();
@@ -238,7 +239,7 @@ void PlantSim::apply_disturbances() {
   dist_point_W_ = p_WB;
   for (int k = 0; k < n_disturbances_; ++k) {
     const auto& ds = disturbances_[k];
-    if (t + 1e-12 < ds.t0_s || t + 1e-12 >= ds.t1_s) continue;
+    if (t + 1e-9 < ds.t0_s || t + 1e-9 >= ds.t1_s) continue;
     const Eigen::Vector3d p = p_WB + R_WB * ds.point_B_m;
     F += ds.force_W_N;
     M += (p - p_com).cross(ds.force_W_N);
@@ -267,6 +268,9 @@ void PlantSim::substep(const ActuatorCommands& cmd, double h) {
   }
   apply_disturbances();
   mj_step(m, d);
+  // Time from the step count: mj_step's d->time += timestep drifts by rounding (~1e-11 s by 20 s),
+  // enough to move sensor samples to the neighbouring step.
+  d->time = static_cast<double>(++steps_) * m->opt.timestep;
   sensors_->update(true_signals(), d->time);
 }
 

@@ -100,6 +100,7 @@ class PlantSim {
   std::optional<SensorSuite> sensors_;
   std::array<Disturbance, kMaxDisturbances> disturbances_{};
   int n_disturbances_ = 0;
+  long steps_ = 0;  ///< physics steps since reset (time = steps x timestep)
   Eigen::Vector3d dist_force_W_ = Eigen::Vector3d::Zero(), dist_point_W_ = Eigen::Vector3d::Zero();
   std::array<double, kNumHydraulic> standing_q_{};
   std::array<double, kNumAnkles> standing_ankle_q_{};

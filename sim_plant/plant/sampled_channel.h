@@ -20,10 +20,11 @@ class SampledChannel {
       throw std::runtime_error("sensor " + name + ": latency x rate exceeds " + std::to_string(kCapacity) + " samples");
   }
 
-  /// Forget history; the first sample is due at t_s.
+  /// Forget history; the first sample is due at t_s, then every period from there.
   void reset(double t_s) {
     head_ = count_ = 0;
-    next_sample_s_ = t_s;
+    t0_s_ = next_sample_s_ = t_s;
+    n_samples_ = 0;
     has_output_ = false;
   }
   /// Make `value` the current output as if sampled at t_s (used at reset: no gap before the first release).
@@ -31,16 +32,19 @@ class SampledChannel {
     out_ = Entry{t_s, value};
     has_output_ = true;
   }
-  /// True if a sample is due at t_s (caller then computes the value and calls push).
-  bool due(double t_s) const { return t_s + 1e-12 >= next_sample_s_; }
+  /// True if a sample is due at t_s (caller then computes the value and calls push). The sample
+  /// times are t0 + n period, computed from the count (not accumulated), and compared with a
+  /// tolerance far below a physics step: rounding can never move a sample to the next step.
+  bool due(double t_s) const { return t_s + kTimeTolerance_s >= next_sample_s_; }
   void push(double t_s, const T& value) {
-    next_sample_s_ += period_s_ * std::max(1.0, std::floor((t_s - next_sample_s_) / period_s_ + 1e-9) + 1.0);
+    n_samples_ += static_cast<long>(std::max(1.0, std::floor((t_s - next_sample_s_) / period_s_ + 1e-6) + 1.0));
+    next_sample_s_ = t0_s_ + static_cast<double>(n_samples_) * period_s_;
     buf_[(head_ + count_) % kCapacity] = Entry{t_s, value};
     if (count_ < kCapacity) ++count_; else head_ = (head_ + 1) % kCapacity;
   }
   /// Move released samples to the output; call once per physics step after push.
   void release(double t_s) {
-    while (count_ > 0 && buf_[head_].t_s + latency_s_ <= t_s + 1e-12) {
+    while (count_ > 0 && buf_[head_].t_s + latency_s_ <= t_s + kTimeTolerance_s) {
       out_ = buf_[head_];
       has_output_ = true;
       head_ = (head_ + 1) % kCapacity;
@@ -57,10 +61,12 @@ class SampledChannel {
     double t_s = 0.0;
     T value{};
   };
+  static constexpr double kTimeTolerance_s = 1e-9;
   std::array<Entry, kCapacity> buf_{};
   Entry out_{};
   int head_ = 0, count_ = 0;
-  double period_s_ = 1e-3, latency_s_ = 0.0, next_sample_s_ = 0.0;
+  double period_s_ = 1e-3, latency_s_ = 0.0, next_sample_s_ = 0.0, t0_s_ = 0.0;
+  long n_samples_ = 0;
   bool has_output_ = false;
 };
 

@@ -74,6 +74,9 @@ void expect_stands(ActuatorKind kind) {
   EXPECT_GT(z_min, z0 - 0.06);
   EXPECT_LT(tilt_max, 0.1);
   EXPECT_LT(sim.truth().v_WB_W_mps.norm(), 0.05);  // at rest at the end
+  // Time is the step count times the timestep (not a running sum), so the sensor samples keep
+  // their place in the servo period however long the run (test_sampled_channel).
+  EXPECT_EQ(sim.truth().t_s, 2000 * 2 * opt.timestep_s);
 }
 
 TEST(PlantSim, StandsTwoSecondsWithIdealActuatorAndPd) { expect_stands(ActuatorKind::kIdeal); }
