@@ -157,10 +157,10 @@ thoc:
   # Tikhonov weight added to every level's Hessian (keeps it positive definite)
   regularization: 1e-08
 
-# Roll/pitch integral action into THOC's posture task (eq. 24), mpc_thoc only.
+# Roll/pitch/yaw integral action into THOC's posture task (eq. 24), mpc_thoc only.
 posture_integral:
-  # 1/s^3, integral gains on the heading-frame roll and pitch error, fed forward into eq. 24 (not in the paper); 0: off
-  ki_per_s3: [0, 0]
+  # 1/s^3, integral gains on the heading-frame roll, pitch and yaw error, fed forward into eq. 24 (not in the paper); 0: off
+  ki_per_s3: [0, 0, 0]
   # rad/s^2, largest integral feedforward per axis (anti wind-up)
   max_wdot_radps2: 3
 

@@ -122,7 +122,7 @@ struct ControllerSettings {
   gait::SwingSettings swing;
   gait::StanceRampSettings stance_trust;  ///< gait timing -> estimator stance weight
   thoc::ThocSettings thoc;
-  PostureIntegralSettings posture_integral;  ///< roll/pitch integral into THOC's eq. 24 (mpc_thoc only)
+  PostureIntegralSettings posture_integral;  ///< roll/pitch/yaw integral into THOC's eq. 24 (mpc_thoc only)
   LmpcSettings lmpc;
   AnkleMotorSettings ankle;
   estimation::StateEstimatorSettings estimator;

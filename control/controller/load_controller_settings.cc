@@ -92,7 +92,7 @@ const std::map<std::string, std::string> kGroupDocs = {
     {"stance_trust", "Estimator trust in a stance foot being at rest, from the gait timing (docs/estimation.md)."},
     {"thoc", "Task-hierarchical whole-body QP (THOC), section 5.3 (eq. 19-32), gains section 6 / docs/thoc.md."},
     {"lmpc", "LMPC baseline lower layer (lower_layer: lmpc): stance tau = -J' f_mpc + h, swing task-space PD."},
-    {"posture_integral", "Roll/pitch integral action into THOC's posture task (eq. 24), mpc_thoc only."},
+    {"posture_integral", "Roll/pitch/yaw integral action into THOC's posture task (eq. 24), mpc_thoc only."},
     {"ankle", "Passive-ankle foot-pitch motor: keeps the strip foot level in swing, limp in stance."},
     {"estimator", "State estimator (section 4, docs/estimation.md)."},
     {"estimator.orientation", "Complementary orientation filter (IMU -> R_WB, gyro bias)."},
@@ -232,7 +232,7 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "Tikhonov weight added to every level's Hessian (keeps it positive definite)"),
 
       field("posture_integral.ki_per_s3", s.posture_integral.ki_per_s3, kNonNegative,
-            "1/s^3, integral gains on the heading-frame roll and pitch error, fed forward into eq. 24 (not in the paper); 0: off"),
+            "1/s^3, integral gains on the heading-frame roll, pitch and yaw error, fed forward into eq. 24 (not in the paper); 0: off"),
       field("posture_integral.max_wdot_radps2", s.posture_integral.max_wdot_radps2, kNonNegative,
             "rad/s^2, largest integral feedforward per axis (anti wind-up)"),
 

@@ -4,9 +4,9 @@
 
 namespace strider::controller {
 
-void PostureIntegral::update(const PostureIntegralSettings& s, const Eigen::Vector2d& e_rp_rad, double dt_s) {
-  integral_rad_s_ += e_rp_rad * dt_s;
-  for (int i = 0; i < 2; ++i) {
+void PostureIntegral::update(const PostureIntegralSettings& s, const Eigen::Vector3d& e_rpy_rad, double dt_s) {
+  integral_rad_s_ += e_rpy_rad * dt_s;
+  for (int i = 0; i < 3; ++i) {
     if (s.ki_per_s3[i] <= 0.0) {
       integral_rad_s_[i] = 0.0;
       continue;
@@ -17,7 +17,7 @@ void PostureIntegral::update(const PostureIntegralSettings& s, const Eigen::Vect
 }
 
 Eigen::Vector3d PostureIntegral::wdot_H(const PostureIntegralSettings& s) const {
-  return Eigen::Vector3d(s.ki_per_s3.x() * integral_rad_s_.x(), s.ki_per_s3.y() * integral_rad_s_.y(), 0.0);
+  return s.ki_per_s3.cwiseProduct(integral_rad_s_);
 }
 
 }  // namespace strider::controller

@@ -91,14 +91,15 @@ const TorqueCommand& WbcStage::update(const EstimatedState& est, const MpcPlan& 
   }
   in_.f_mpc = plan.f_mpc;
   in_.base = plan.base;
-  // Roll/pitch integral as a feedforward of eq. 24 (the desired roll and pitch are 0).
+  // Posture integral as a feedforward of eq. 24 (the desired roll and pitch are 0, the yaw the plan's).
   const PostureIntegralSettings& pi = settings_.posture_integral;
   if (posture_integral_.active(pi)) {
     const Eigen::Vector3d& rpy = est.base.rpy_rad;
-    posture_integral_.update(pi, Eigen::Vector2d(-rpy.x(), -rpy.y()), dt_s);
+    const double e_yaw = std::remainder(plan.yaw_des_rad - rpy.z(), 2.0 * M_PI);
+    posture_integral_.update(pi, Eigen::Vector3d(-rpy.x(), -rpy.y(), e_yaw), dt_s);
     const double c = std::cos(rpy.z()), sn = std::sin(rpy.z());
     const Eigen::Vector3d w_H = posture_integral_.wdot_H(pi);
-    in_.base.wdot_WB_W_des += Eigen::Vector3d(c * w_H.x() - sn * w_H.y(), sn * w_H.x() + c * w_H.y(), 0.0);
+    in_.base.wdot_WB_W_des += Eigen::Vector3d(c * w_H.x() - sn * w_H.y(), sn * w_H.x() + c * w_H.y(), w_H.z());
   }
 
   // Whole-body model at the estimate.

@@ -4,10 +4,11 @@
 Each candidate is a controller settings YAML (only the searched keys; the rest keep the
 compiled defaults) run through `strider-scenario run` on a suite of scenarios and sensor
 seeds; the score adds, per run, the fraction of the scenario survived, the tracked speed
-over the commanded one for walking scenarios and, per push, half for surviving it and half
-for being back at the commanded speed within 3 s. Candidates are drawn around a centre (the
-defaults, or --center FILE's values) by perturbing a random subset of the parameters, plus
-some drawn uniformly from the whole range.
+over the commanded one for walking scenarios (and 0.5 for a clean run: no fall, |roll| <= 0.05
+rad, height within 0.75 +- 0.02 m), per push half for surviving it and half for being back at
+the commanded speed within 3 s. Candidates are drawn around a centre (the defaults, or
+--center FILE's values) by perturbing a random subset of the parameters, plus some drawn
+uniformly from the whole range.
 
   tools/tune/search_gains.py --build build --out /tmp/tune --candidates 200
   tools/tune/search_gains.py --build build --out /tmp/tune --center tools/tune/default_center.json
@@ -68,6 +69,7 @@ SPACE = {
     "mpc.long_horizon": (0.0, 1.0, False),  # > 0.5: N_p / N_c = 10 / 3 (docs/mpc.md), else section 6's 3 / 1
     "fore_aft_mu_scale": (0.6, 1.6, False),  # mpc and thoc: |f_x| <= scale mu f_z (< 1: more lateral mu)
     "posture_integral.ki_per_s3": (0.0, 80.0, False),  # roll and pitch
+    "posture_integral.ki_yaw_per_s3": (0.0, 80.0, False),
     # Hydraulic servo law (robot config servo_law, control/hydraulics/servo_law.h): written into a
     # copy of config/robot/strider.yaml per candidate.
     # kp per joint kind; upper bounds: the blocked-joint step of test_servo_law rings above them.
@@ -90,6 +92,9 @@ SUITES = {
 SUITES["paper"] = SUITES["regression"] + [("config/scenarios/paper_case_a.yaml", 20.0, "walk")]
 # The two paper cases only (faster; check a result on "paper" before keeping it).
 SUITES["cases"] = [("config/scenarios/paper_case_b.yaml", 12.0, "push"), ("config/scenarios/paper_case_a.yaml", 20.0, "walk")]
+# The same with case A held at 2.5 m/s for 10 s (tools/tune/scenarios/paper_case_a_hold.yaml).
+SUITES["cases_long"] = [("config/scenarios/paper_case_b.yaml", 12.0, "push"),
+                        ("tools/tune/scenarios/paper_case_a_hold.yaml", 25.0, "walk")]
 SUITES["push"] = [("config/scenarios/walk_1mps.yaml", 8.0, "walk"), ("config/scenarios/paper_case_b.yaml", 12.0, "push")]
 
 
@@ -141,7 +146,8 @@ def settings_yaml(p):
         f"  kd_swing: [{kds!r}, {kds!r}, {kdz!r}, {kds / math.sqrt(3)!r}]",
         f"estimator: {{base: {{kin_velocity_sigma_mps: {p['estimator.base.kin_velocity_sigma_mps']!r}}}}}",
         f"contact_force: {{momentum_observer_gain_per_s: {p['contact_force.momentum_observer_gain_per_s']!r}}}",
-        f"posture_integral: {{ki_per_s3: [{p['posture_integral.ki_per_s3']!r}, {p['posture_integral.ki_per_s3']!r}]}}",
+        f"posture_integral: {{ki_per_s3: [{p['posture_integral.ki_per_s3']!r}, {p['posture_integral.ki_per_s3']!r}, "
+        f"{p['posture_integral.ki_yaw_per_s3']!r}]}}",
     ]
     return "\n".join(lines) + "\n"
 
@@ -224,6 +230,12 @@ def run_candidate(args, idx, p, scenarios):
             v_cmd = max(r["vx_cmd_final_mps"], 1e-6)
             score += (r["max_tracked_speed_mps"] or 0.0) / v_cmd
             detail[name + "_v"] = r["max_tracked_speed_mps"]
+            # Half more for a clean run: no fall, |roll| <= 0.05 rad and the height within
+            # 0.75 +- 0.02 m throughout (after the first 2 s), the paper's case A thresholds.
+            clean = (not r["fell"] and r["roll_abs_max_rad"] <= 0.05 and
+                     abs(r["height_min_m"] - 0.75) <= 0.02 and abs(r["height_max_m"] - 0.75) <= 0.02)
+            score += 0.5 if clean else 0.0
+            detail[name + "_clean"] = int(clean)
         if kind == "push" and r["disturbances"]:
             # Half for surviving a push, half for being back at the commanded speed within 3 s
             # (the issue's case B threshold).
