@@ -17,11 +17,11 @@ sole_height_m: 0.06
 # rad, desired yaw kept within this of the estimate
 max_yaw_lead_rad: 1
 # m, lateral distance kept between the feet in the heading frame (foothold clamp after eq. 17)
-min_step_width_m: 0.09942082528277459
+min_step_width_m: 0.08598983784782621
 # m, swing contact accepted only this close to the stance foot's height
-touchdown_clearance_m: 0.02
+touchdown_clearance_m: 0.02401599254504385
 # m, a swing foot this close to the stance foot's height is touched down (kinematic evidence); negative: that far below; -1: off
-ground_contact_clearance_m: 0.011009724515031207
+ground_contact_clearance_m: 0.010873016588754059
 # scale the filter's stance weight by the force-based contact probability (with the momentum observer)
 stance_trust_from_contact_force: false
 # joint torque from pressures less the actuators' modelled seal friction; false: pressures only
@@ -54,13 +54,13 @@ mpc:
   # true: input cost ||u - u_weight||_R about the stance weight share; false: ||u||_R as in eq. 13a
   r_about_weight_share: true
   # friction coefficient (eq. 14b-c), section 6: 0.6
-  mu: 0.41142528011942053
+  mu: 0.4150515524393005
   # |f_x| <= scale mu f_z, lateral rows keep mu (rectangular pyramid; corner inside the ground cone if mu^2 (1 + scale^2) <= mu_g^2); 1: eq. 14b
-  fore_aft_mu_scale: 0.6
+  fore_aft_mu_scale: 0.6004330782049442
   # N, normal force lower bound (eq. 14a)
   fz_min_N: 0
   # N, normal force upper bound (eq. 14a), section 6: 600
-  fz_max_N: 1153.390160466672
+  fz_max_N: 1139.9294909535347
   # m, ankle projection to the toe contact (eq. 14c)
   l_toe_m: 0.12
   # m, ankle projection to the heel contact (eq. 14c)
@@ -69,19 +69,19 @@ mpc:
 # Gait scheduler: alternating single support (time-sharing control), section 6.
 gait:
   # s, swing duration T_sw (eq. 18 phase m = t / T_sw), section 6: at most 0.25
-  swing_duration_s: 0.23300822899560292
+  swing_duration_s: 0.23095215325612295
   # s, stance duration of one leg, >= swing; double support (stance - swing) / 2 after touchdown
-  stance_duration_s: 0.23300822899560292
+  stance_duration_s: 0.23095215325612295
   # swing phase from which a contact ends the swing early (before: scuff, ignored)
-  early_touchdown_phase: 0.6967552900222613
+  early_touchdown_phase: 0.7070452499132599
   # swing phase at which touchdown is expected (contact prediction, lift-off timing, eq. 17 timing; not in the paper); 1: the nominal end
   expected_touchdown_phase: 1
   # s, longest wait for contact past the nominal swing end before stance is forced
-  late_touchdown_max_s: 0.08080405151594534
+  late_touchdown_max_s: 0.08462662277560602
   # N, estimated f_z above which a swing foot is in contact
-  contact_on_N: 140.00400399258166
+  contact_on_N: 150.80073966569628
   # N, f_z below which contact is released, < contact_on_N
-  contact_off_N: 70.00200199629083
+  contact_off_N: 75.40036983284814
   # leg that swings first: 0 left, 1 right
   first_swing_leg: 0
 
@@ -90,17 +90,17 @@ foot_placement:
   # s, Raibert velocity-error gain k (eq. 17) along the heading
   k_raibert_s: 0.1978596710886473
   # s, Raibert gain across the heading (not in the paper; = k_raibert_s: eq. 17's single k)
-  k_raibert_lateral_s: 0.20776291567075392
+  k_raibert_lateral_s: 0.22007897553322683
   # m, foothold target below the stance plane (eq. 17 z), paper: 10 mm
   touchdown_depth_m: 0.01
   # m, largest horizontal foothold distance from the hip's ground projection (along the heading)
-  max_step_m: 0.2
+  max_step_m: 0.18150783784980137
   # m, largest foothold offset across the heading (step ellipse, not in the paper); = max_step_m: a circle
-  max_lateral_step_m: 0.2
+  max_lateral_step_m: 0.20471219975611538
   # m/s^2, g in the sqrt(z / g) term of eq. 17
   gravity_mps2: 9.81
   # 1/s, gain on the integral of the velocity error added to eq. 17 (not in the paper); 0: off
-  k_integral: 0.10618792144761618
+  k_integral: 0.0851969237768312
   # m, largest foothold offset of the integral term (anti wind-up)
   max_integral_offset_m: 0.1
 
@@ -109,45 +109,45 @@ swing:
   # m, control-point height H (eq. 18; apex 0.75 H), section 6: 0.15
   step_height_m: 0.09026167917315707
   # swing phase from which foothold replanning is ignored
-  replan_freeze_phase: 0.6521466642145385
+  replan_freeze_phase: 0.6106574045226286
   # m/s, downward foot speed past the nominal swing end (late touchdown)
   late_extension_speed_mps: 0.3
   # m/s, largest downward foot speed at touchdown (lowers p2 of eq. 18); 0: the paper's p2
-  touchdown_speed_mps: 0.6124767753691183
+  touchdown_speed_mps: 0.5399186452560856
   # swing phase at which the x-y motion ends (x-y on phase min(m / e, 1), not in the paper); 1: eq. 18 on one clock
-  xy_end_phase: 1
+  xy_end_phase: 0.9738670970113142
   # p1's x-y at p0 (x-y reference starts at rest, peaks mid-swing) instead of the paper's midpoint (starts at its peak)
   start_at_rest: true
 
 # Estimator trust in a stance foot being at rest, from the gait timing (docs/estimation.md).
 stance_trust:
   # s, trust in a stance foot rises 0 -> 1 over this time after touchdown (impact, settling)
-  ramp_in_s: 0.013558874387057582
+  ramp_in_s: 0.017266579682169086
   # s, and falls 1 -> 0 over this time before the nominal lift-off (unloading, toe roll)
-  ramp_out_s: 0.023451338230918273
+  ramp_out_s: 0.026299777266621787
 
 # Task-hierarchical whole-body QP (THOC), section 5.3 (eq. 19-32), gains section 6 / docs/thoc.md.
 thoc:
   # 1/s^2, base roll/pitch/yaw stiffness (eq. 24), section 6: 20 diag(3, 3, 1)
-  kp_posture: [32.46668472170834, 32.46668472170834, 118.45108468950814]
+  kp_posture: [71.04885742340714, 71.04885742340714, 140.28287526587013]
   # 1/s, base roll/pitch/yaw damping (eq. 24), section 6: 2 diag(3, 3, 1)
-  kd_posture: [6.2742829687442265, 6.2742829687442265, 11.984354596249277]
+  kd_posture: [9.98057346272874, 9.98057346272874, 14.02423808094205]
   # 1/s^2, base height stiffness (eq. 24), section 6: 300
-  kp_height: 498.22240260481385
+  kp_height: 575.1907221253718
   # 1/s, base height damping (eq. 24), section 6: 30
-  kd_height: 27.81971154209491
+  kd_height: 23.983134118070804
   # 1/s^2, swing foot [x, y, z, yaw] stiffness (eq. 26); section 6: 5 diag(1, 1, 1, 7), stiffer here
-  kp_swing: [321.26097552159337, 321.26097552159337, 128.50439020863735, 107.08699184053113]
+  kp_swing: [290.5012697704954, 290.5012697704954, 116.14937231102331, 96.83375659016514]
   # 1/s, swing foot [x, y, z, yaw] damping (eq. 26); section 6: 0.5 diag(1, 1, 1, 7), stiffer here
-  kd_swing: [35.09365335990939, 35.09365335990939, 22.195175206746892, 20.2613302141911]
+  kd_swing: [35.40812770220314, 35.40812770220314, 22.38913829690122, 20.44289206036763]
   # friction coefficient of the contact limits (eq. 31d, as eq. 14)
-  mu: 0.41142528011942053
+  mu: 0.4150515524393005
   # |f_x| <= scale mu f_z in eq. 31d, as mpc.fore_aft_mu_scale
-  fore_aft_mu_scale: 0.6
+  fore_aft_mu_scale: 0.6004330782049442
   # N, normal force lower bound on f_mpc + delta_f (eq. 31d)
   fz_min_N: 0
   # N, normal force upper bound on f_mpc + delta_f (eq. 31d)
-  fz_max_N: 1153.390160466672
+  fz_max_N: 1139.9294909535347
   # m, ankle to toe contact (eq. 31d yaw-moment limit)
   l_toe_m: 0.12
   # m, ankle to heel contact (eq. 31d yaw-moment limit)
@@ -160,7 +160,7 @@ thoc:
 # Roll/pitch/yaw integral action into THOC's posture task (eq. 24), mpc_thoc only.
 posture_integral:
   # 1/s^3, integral gains on the heading-frame roll, pitch and yaw error, fed forward into eq. 24 (not in the paper); 0: off
-  ki_per_s3: [0, 0, 0]
+  ki_per_s3: [2.969130241249697, 2.969130241249697, 0]
   # rad/s^2, largest integral feedforward per axis (anti wind-up)
   max_wdot_radps2: 3
 
@@ -215,7 +215,7 @@ estimator:
     # m, leg-kinematics foot position noise per sample
     kin_position_sigma_m: 0.005
     # m/s, stance foot-velocity noise per sample
-    kin_velocity_sigma_mps: 0.061506504361314815
+    kin_velocity_sigma_mps: 0.11211153657205251
     # m, soft ground-height anchor of stance feet per sample; <= 0: off
     foot_height_sigma_m: 0.02
     # m, height the stance anchor pulls feet to (ankle over the sole: sole_height_m)
@@ -260,6 +260,6 @@ contact_force:
   # s, first-order low-pass on f_c before the flag; 0: off
   filter_time_constant_s: 0
   # 1/s, bandwidth of the leg momentum observer (inertia-compensated estimate); 0: quasi-static
-  momentum_observer_gain_per_s: 117.27114375536678
+  momentum_observer_gain_per_s: 41.54453681959991
   # s, larger or non-positive dt is bad input
   max_dt_s: 0.1

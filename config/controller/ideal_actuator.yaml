@@ -34,6 +34,9 @@ ground_contact_clearance_m: -0.0033471696341654386
 stance_trust_from_contact_force: false
 subtract_seal_friction: false
 plan_next_while_swinging: false
+# Keys added in session 5, pinned to the neutral values this file was verified with:
+posture_integral:
+  ki_per_s3: [0, 0, 0]
 
 mpc:
   fore_aft_mu_scale: 1
@@ -74,6 +77,7 @@ gait:
   stance_duration_s: 0.25
   # swing phase from which a contact ends the swing early (before: scuff, ignored)
   early_touchdown_phase: 0.5
+  expected_touchdown_phase: 1
   # s, longest wait for contact past the nominal swing end before stance is forced
   late_touchdown_max_s: 0.08
   # N, estimated f_z above which a swing foot is in contact

@@ -43,10 +43,10 @@ struct ControllerSettings {
     //
     // The rest of this block is the hydraulic robot's tuning, found by hill climbs over these keys
     // in lockstep SIL with the plant's hydraulic actuators and the Kalman filter
-    // (tools/tune/search_gains.py, docs/controller.md "Tuning"): kept is the candidate that steps
-    // in place, walks at 1 m/s and follows case A to 1.5 m/s without a fall, and survives all three
-    // case B pushes with the speed back within 3 s, on sensor seeds 1-5, with the highest speed in
-    // the full case A. Single results are sensitive to small changes (docs/controller.md
+    // (tools/tune/search_gains.py, docs/controller.md "Tuning"): kept is the candidate that meets
+    // the paper's case A thresholds (also held 10 s at 2.5 m/s) and case B's on sensor seeds 1-5,
+    // and steps, walks and turns without a fall; the servo-law gains of config/robot/strider.yaml
+    // were searched with it. Single results are sensitive to small changes (docs/controller.md
     // "Status"), so the values are kept as measured. Component defaults stay at the paper's values
     // where it gives them.
     // The paper's p2 lands the foot at ~1.9 m/s; with the hydraulic legs that bounced the foot for
@@ -55,39 +55,40 @@ struct ControllerSettings {
     // rest (swing.start_at_rest). A foot within ground_contact_clearance_m of the stance foot's
     // height counts as down from early_touchdown_phase on (kinematic touchdown; flat ground).
     // f_z max above section 6's 600 N: in single support the 150 N downward push alone needs 590 N.
-    mpc.mu = thoc.mu = 0.41142528011942053;
-    mpc.fore_aft_mu_scale = thoc.fore_aft_mu_scale = 0.6;  // |f_x| <= scale mu f_z (more lateral than fore-aft friction)
-    mpc.fz_max_N = thoc.fz_max_N = 1153.390160466672;  // section 6: 600 N (the -z push needs more)
-    gait.swing_duration_s = gait.stance_duration_s = 0.23300822899560292;  // section 6: at most 0.25 s
-    gait.contact_on_N = 140.00400399258166;
-    gait.contact_off_N = 70.00200199629083;
-    gait.early_touchdown_phase = 0.6967552900222613;
-    gait.late_touchdown_max_s = 0.08080405151594534;
+    mpc.mu = thoc.mu = 0.4150515524393005;
+    mpc.fore_aft_mu_scale = thoc.fore_aft_mu_scale = 0.6004330782049442;  // |f_x| <= scale mu f_z (more lateral than fore-aft friction)
+    mpc.fz_max_N = thoc.fz_max_N = 1139.9294909535347;  // section 6: 600 N (the -z push needs more)
+    gait.swing_duration_s = gait.stance_duration_s = 0.23095215325612295;  // section 6: at most 0.25 s
+    gait.contact_on_N = 150.80073966569628;
+    gait.contact_off_N = 75.40036983284814;
+    gait.early_touchdown_phase = 0.7070452499132599;
+    gait.late_touchdown_max_s = 0.08462662277560602;
     foot_placement.k_raibert_s = 0.1978596710886473;
-    foot_placement.k_raibert_lateral_s = 0.20776291567075392;
-    foot_placement.k_integral = 0.10618792144761618;
-    foot_placement.max_step_m = 0.2;
-    foot_placement.max_lateral_step_m = 0.2;
-    swing.touchdown_speed_mps = 0.6124767753691183;
+    foot_placement.k_raibert_lateral_s = 0.22007897553322683;
+    foot_placement.k_integral = 0.0851969237768312;
+    foot_placement.max_step_m = 0.18150783784980137;
+    foot_placement.max_lateral_step_m = 0.20471219975611538;
+    swing.touchdown_speed_mps = 0.5399186452560856;
     swing.step_height_m = 0.09026167917315707;  // section 6: 0.15 m
-    swing.replan_freeze_phase = 0.6521466642145385;
+    swing.replan_freeze_phase = 0.6106574045226286;
     swing.start_at_rest = true;
-    swing.xy_end_phase = 1.0;
-    stance_trust.ramp_in_s = 0.013558874387057582;
-    stance_trust.ramp_out_s = 0.023451338230918273;
-    thoc.kp_posture = {32.46668472170834, 32.46668472170834, 118.45108468950814};
-    thoc.kd_posture = {6.2742829687442265, 6.2742829687442265, 11.984354596249277};
-    thoc.kp_height = 498.22240260481385;
-    thoc.kd_height = 27.81971154209491;
-    thoc.kp_swing = {321.26097552159337, 321.26097552159337, 128.50439020863735, 107.08699184053113};
-    thoc.kd_swing = {35.09365335990939, 35.09365335990939, 22.195175206746892, 20.2613302141911};
-    estimator.base.kin_velocity_sigma_mps = 0.061506504361314815;
-    contact_force.momentum_observer_gain_per_s = 117.27114375536678;
-    min_step_width_m = 0.09942082528277459;
-    touchdown_clearance_m = 0.02;
-    ground_contact_clearance_m = 0.011009724515031207;
+    swing.xy_end_phase = 0.9738670970113142;
+    stance_trust.ramp_in_s = 0.017266579682169086;
+    stance_trust.ramp_out_s = 0.026299777266621787;
+    thoc.kp_posture = {71.04885742340714, 71.04885742340714, 140.28287526587013};
+    thoc.kd_posture = {9.98057346272874, 9.98057346272874, 14.02423808094205};
+    thoc.kp_height = 575.1907221253718;
+    thoc.kd_height = 23.983134118070804;
+    thoc.kp_swing = {290.5012697704954, 290.5012697704954, 116.14937231102331, 96.83375659016514};
+    thoc.kd_swing = {35.40812770220314, 35.40812770220314, 22.38913829690122, 20.44289206036763};
+    estimator.base.kin_velocity_sigma_mps = 0.11211153657205251;
+    contact_force.momentum_observer_gain_per_s = 41.54453681959991;
+    min_step_width_m = 0.08598983784782621;
+    touchdown_clearance_m = 0.02401599254504385;
+    ground_contact_clearance_m = 0.010873016588754059;
     stance_trust_from_contact_force = false;
     plan_next_while_swinging = true;
+    posture_integral.ki_per_s3 = {2.969130241249697, 2.969130241249697, 0.0};
   }
 
   LowerLayer lower_layer = LowerLayer::kThoc;

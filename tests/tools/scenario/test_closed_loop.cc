@@ -82,7 +82,7 @@ plant: {actuator: ideal}
 
 // The product configuration from here on: hydraulic actuators (plant default), the Kalman
 // filter on the plant's sensor models (scenario default), the compiled controller defaults.
-// Measured on sensor seeds 1-3 with the same margins (docs/results.md); seed 1 here.
+// Measured on sensor seeds 1-10 with the same margins (docs/results.md); seed 1 here.
 
 TEST(ClosedLoop, SteppingInPlaceHydraulicKalmanFilter) {
   const Scenario sc = load_scenario(test::source_path("config/scenarios/stand.yaml"));
@@ -90,9 +90,9 @@ TEST(ClosedLoop, SteppingInPlaceHydraulicKalmanFilter) {
   ASSERT_EQ(sc.plant.actuator, ActuatorKind::kHydraulic);
   const SilResult r = run_sil(sc, options());
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
-  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.01);  // measured 0.755 (seeds 1-5)
-  EXPECT_GT(r.metrics.height_min_m, 0.74);           // 0.752
-  EXPECT_LT(r.metrics.roll_abs_max_rad, 0.1);        // 0.021-0.028
+  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.01);  // measured 0.751 (seeds 1-10)
+  EXPECT_GT(r.metrics.height_min_m, 0.74);           // 0.749
+  EXPECT_LT(r.metrics.roll_abs_max_rad, 0.1);        // 0.011-0.016
   EXPECT_LT(r.metrics.pitch_abs_max_rad, 0.2);       // 0.014-0.018: the passive-ankle stance pitches
 }
 
@@ -101,15 +101,15 @@ TEST(ClosedLoop, WalksAtOneMetrePerSecondHydraulicKalmanFilter) {
   const SilResult r = run_sil(sc, options());
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
   EXPECT_GE(r.metrics.max_tracked_speed_mps, 0.95);    // measured 1.00 (the whole command)
-  EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 1.0, 0.1); // 0.990-0.996 (seeds 1-5)
+  EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 1.0, 0.1); // 1.00-1.01 (seeds 1-10)
   EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);
 }
 
 // Paper case A shortened to 1.5 m/s (config/scenarios/paper_case_a_short.yaml), asserting the
 // issue's case A thresholds at this speed: no fall, tracked to the full command (the 1 s mean
 // within 0.15 m/s of it throughout), last-2 s mean within 0.1 m/s of it, height 0.75 +- 0.02 m,
-// |roll| <= 0.05 rad. Measured on seeds 1-5: tracked 1.5, last 2 s 1.486-1.499 m/s, height mean
-// 0.753-0.754 m (min 0.749), |roll| <= 0.023 rad.
+// |roll| <= 0.05 rad. Measured on seeds 1-10: tracked 1.5, last 2 s 1.50-1.51 m/s, height
+// 0.749-0.755 m, |roll| <= 0.021 rad.
 TEST(ClosedLoop, PaperCaseAShortHydraulicKalmanFilter) {
   const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_a_short.yaml"));
   const SilResult r = run_sil(sc, options());
@@ -121,21 +121,26 @@ TEST(ClosedLoop, PaperCaseAShortHydraulicKalmanFilter) {
   EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 1.5, 0.1);
 }
 
-// Paper case A in full (0 -> 2.5 m/s in 15 s): the robot falls before the paper's 2.5 m/s
-// (docs/results.md), so the fall is not asserted; asserted is the speed reached today, as a
-// regression guard: tracked to 2.18-2.23 m/s and up past 10.9 s on seeds 1-5 (command 2.2 m/s).
-TEST(ClosedLoop, PaperCaseAReachesTwoMetresPerSecondHydraulicKalmanFilter) {
+// Paper case A in full (config/scenarios/paper_case_a.yaml: 0 -> 2.5 m/s in 15 s, held to 20 s),
+// asserting the case A thresholds: no fall in 20 s, tracked to 2.5 m/s, the last 2 s
+// within 0.1 m/s of 2.5, the height within 0.75 +- 0.02 m and |roll| <= 0.05 rad throughout
+// (after the first 2 s). Measured on seeds 1-10: 2.43-2.46 m/s over the last 2 s, height
+// 0.749-0.764 m, |roll| <= 0.024 rad.
+TEST(ClosedLoop, PaperCaseAHydraulicKalmanFilter) {
   const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_a.yaml"));
   const SilResult r = run_sil(sc, options());
-  EXPECT_GE(r.metrics.max_tracked_speed_mps, 2.1);
-  EXPECT_GE(r.metrics.fall_time_s.value_or(sc.duration_s), 10.5);
-  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);  // 0.748
+  EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  EXPECT_GE(r.metrics.max_tracked_speed_mps, 2.5 - 1e-9);
+  EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 2.5, 0.1);
+  EXPECT_NEAR(r.metrics.height_min_m, 0.75, 0.02);
+  EXPECT_NEAR(r.metrics.height_max_m, 0.75, 0.02);
+  EXPECT_LE(r.metrics.roll_abs_max_rad, 0.05);
 }
 
 // Paper case B (config/scenarios/paper_case_b.yaml), asserting the case B thresholds:
 // all three pushes (30 N s +x, 57.5 N s +y, 75 N s -z at 1 m/s) survived, no fall, and the
-// commanded speed regained within the paper's 3 s of each. Measured on seeds 1-5: no fall,
-// recovery 0.8 / 1.0-1.3 / 0.8-1.1 s.
+// commanded speed regained within the paper's 3 s of each. Measured on seeds 1-10: no fall,
+// recovery 1.1 / 1.1-1.3 / 1.4-1.7 s.
 TEST(ClosedLoop, PaperCaseBHydraulicKalmanFilter) {
   const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_b.yaml"));
   const SilResult r = run_sil(sc, options());

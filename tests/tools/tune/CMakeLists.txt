@@ -1,11 +1,11 @@
 # The controller-settings search (tools/tune/search_gains.py, docs/controller.md "Tuning").
 # Smoke test: the shipped defaults, as the search's centre, score what they scored when they
-# were chosen on seed 1 (1.75: stepping, the 1 m/s walk and case A to 1.5 m/s without a fall and
-# tracked, all three case B pushes survived without a fall).
+# were chosen on seed 1 (2.0, the most there is: stepping, the 1 m/s walk and case A to 1.5 m/s
+# without a fall, tracked and clean, all three case B pushes survived and recovered within 3 s).
 add_test(NAME tune_search_smoke
   COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/tune/search_gains.py --build ${CMAKE_BINARY_DIR}
           --out ${CMAKE_CURRENT_BINARY_DIR}/smoke --candidates 1 --seeds 1 --jobs 1
-          --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 1.7)
+          --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 1.95)
 set_tests_properties(tune_search_smoke PROPERTIES LABELS "tools;closed_loop" TIMEOUT 300)
 
 # The hill climb around it (tools/tune/hill_climb.py): one round of two candidates from the shipped
@@ -13,6 +13,6 @@ set_tests_properties(tune_search_smoke PROPERTIES LABELS "tools;closed_loop" TIM
 add_test(NAME tune_hill_climb_smoke
   COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/tune/hill_climb.py --build ${CMAKE_BINARY_DIR}
           --out ${CMAKE_CURRENT_BINARY_DIR}/climb_smoke --rounds 1 --candidates 2 --require-no-fall
-          --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 1.7
+          --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 1.95
           -- --seeds 1 --jobs 1)
 set_tests_properties(tune_hill_climb_smoke PROPERTIES LABELS "tools;closed_loop" TIMEOUT 300)
