@@ -130,11 +130,19 @@ class PlantOnBus : public ::testing::Test {
 TEST_F(PlantOnBus, JointsPressuresAndImuRespondLikeTheRobot) {
   start();
   boot_and_start();
-  for (int k = 0; k < 20; ++k) cycle(true, {});
+  // After reset the robot bounces on its locked legs (~40 Hz, +-1 m/s^2 in the IMU's f_z,
+  // settled within ~100 ms); on a loaded machine the last frame drained can be a few cycles old,
+  // so the check waits 150 cycles and averages the IMU over the next 50.
+  for (int k = 0; k < 150; ++k) cycle(true, {});
+  double a_z_sum = 0.0;
+  for (int k = 0; k < 50; ++k) {
+    cycle(true, {});
+    a_z_sum += imu_.a_I_mps2[2];
+  }
   ASSERT_TRUE(valve_.count(node_id("l_knee")));
-  ASSERT_GT(imu_frames_, 10);
+  ASSERT_GT(imu_frames_, 100);
   // At rest the IMU reports gravity along +z of the base (bias 0.02, noise 0.03 m/s^2).
-  EXPECT_NEAR(imu_.a_I_mps2[2], 9.81, 0.3);
+  EXPECT_NEAR(a_z_sum / 50.0, 9.81, 0.3);
   EXPECT_LT(std::abs(imu_.w_WI_I_radps[0]), 0.05);
   const auto l0 = valve_[node_id("l_knee")], r0 = valve_[node_id("r_knee")];
   EXPECT_EQ(protocol::cia408::state_of(l0.status_word), protocol::cia408::DeviceState::kDeviceModeActive);
