@@ -111,8 +111,8 @@ sensors:
 
 # ---- hydraulic torque servo law (control/hydraulics/servo_law.h) --------------
 servo_law:
-  kp: {hip_yaw: 0.114226357222682, hip_roll: 0.114226357222682, hip_pitch: 0.218346458271961, knee: 0.218346458271961}  # per joint kind, left and right alike: spool per (force error / stall force); see docs/plant.md
-  ki_per_s: 17.776500750606726   # integral zero at ki/kp = 81 rad/s (hip pitch, knee), 156 rad/s (hip yaw, roll)
+  kp: {hip_yaw: 0.114226357222682, hip_roll: 0.114226357222682, hip_pitch: 0.18, knee: 0.218346458271961}  # per joint kind, left and right alike: spool per (force error / stall force); see docs/plant.md
+  ki_per_s: 17.776500750606726   # integral zero at ki/kp = 81 rad/s (knee) to 156 rad/s (hip yaw, roll)
   integrator_limit: 0.2
   flow_compensation: 1.0
   friction_compensation: 0.0     # fraction of the seal friction (actuators above) added to the force set-point; 0: off (SIL: the tuned gains rely on the friction's damping)

@@ -72,9 +72,11 @@ SPACE = {
     "posture_integral.ki_yaw_per_s3": (0.0, 80.0, False),
     # Hydraulic servo law (robot config servo_law, control/hydraulics/servo_law.h): written into a
     # copy of config/robot/strider.yaml per candidate.
-    # kp per joint kind; upper bounds: the blocked-joint step of test_servo_law rings above them.
+    # kp per joint kind; upper bounds: the blocked-joint step of test_servo_law settles within
+    # 40 ms below them (docs/plant.md).
     "servo_law.kp_hip_yaw_roll": (0.06, 0.14, True),
-    "servo_law.kp_hip_pitch_knee": (0.08, 0.22, True),
+    "servo_law.kp_hip_pitch": (0.08, 0.19, True),
+    "servo_law.kp_knee": (0.08, 0.22, True),
     "servo_law.ki_per_s": (5.0, 60.0, True),
 }
 ROBOT_YAML = os.path.join(ROOT, "config", "robot", "strider.yaml")
@@ -163,8 +165,8 @@ def robot_yaml(p):
         elif block:
             key = line.split(":", 1)[0].strip()
             if key == "kp":
-                a, b = p["servo_law.kp_hip_yaw_roll"], p["servo_law.kp_hip_pitch_knee"]
-                line = f"  kp: {{hip_yaw: {a!r}, hip_roll: {a!r}, hip_pitch: {b!r}, knee: {b!r}}}"
+                a, b, c = p["servo_law.kp_hip_yaw_roll"], p["servo_law.kp_hip_pitch"], p["servo_law.kp_knee"]
+                line = f"  kp: {{hip_yaw: {a!r}, hip_roll: {a!r}, hip_pitch: {b!r}, knee: {c!r}}}"
                 found.add(key)
             elif f"servo_law.{key}" in p:
                 line = f"  {key}: {p[f'servo_law.{key}']!r}"

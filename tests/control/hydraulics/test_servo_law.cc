@@ -69,8 +69,8 @@ TEST(ServoLaw, BlockedKneeTorqueStepSettles) {
   }
 }
 
-TEST(ServoLaw, BlockedHipYawAndRollSettle) {
-  for (const int j : {0, 1}) {
+TEST(ServoLaw, BlockedHipJointsSettle) {
+  for (const int j : {0, 1, 2}) {  // hip yaw, roll, pitch
     const auto r = run_loop(j, 50.0, 1.0, 0.2, [](double) { return std::pair{0.1, 0.0}; });
     EXPECT_LT(r.settle_s, 0.040) << config().actuators[j].joint;
   }

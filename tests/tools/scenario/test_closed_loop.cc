@@ -92,7 +92,7 @@ TEST(ClosedLoop, SteppingInPlaceHydraulicKalmanFilter) {
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
   EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.01);  // measured 0.751 (seeds 1-10)
   EXPECT_GT(r.metrics.height_min_m, 0.74);           // 0.749
-  EXPECT_LT(r.metrics.roll_abs_max_rad, 0.1);        // 0.011-0.016
+  EXPECT_LT(r.metrics.roll_abs_max_rad, 0.1);        // 0.011-0.017
   EXPECT_LT(r.metrics.pitch_abs_max_rad, 0.2);       // 0.014-0.018: the passive-ankle stance pitches
 }
 
@@ -109,7 +109,7 @@ TEST(ClosedLoop, WalksAtOneMetrePerSecondHydraulicKalmanFilter) {
 // issue's case A thresholds at this speed: no fall, tracked to the full command (the 1 s mean
 // within 0.15 m/s of it throughout), last-2 s mean within 0.1 m/s of it, height 0.75 +- 0.02 m,
 // |roll| <= 0.05 rad. Measured on seeds 1-10: tracked 1.5, last 2 s 1.50-1.51 m/s, height
-// 0.749-0.755 m, |roll| <= 0.021 rad.
+// 0.749-0.756 m, |roll| <= 0.021 rad.
 TEST(ClosedLoop, PaperCaseAShortHydraulicKalmanFilter) {
   const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_a_short.yaml"));
   const SilResult r = run_sil(sc, options());
@@ -124,8 +124,8 @@ TEST(ClosedLoop, PaperCaseAShortHydraulicKalmanFilter) {
 // Paper case A in full (config/scenarios/paper_case_a.yaml: 0 -> 2.5 m/s in 15 s, held to 20 s),
 // asserting the case A thresholds: no fall in 20 s, tracked to 2.5 m/s, the last 2 s
 // within 0.1 m/s of 2.5, the height within 0.75 +- 0.02 m and |roll| <= 0.05 rad throughout
-// (after the first 2 s). Measured on seeds 1-10: 2.43-2.46 m/s over the last 2 s, height
-// 0.749-0.764 m, |roll| <= 0.024 rad.
+// (after the first 2 s). Measured on seeds 1-10: 2.45-2.47 m/s over the last 2 s, height
+// 0.749-0.765 m, |roll| <= 0.025 rad.
 TEST(ClosedLoop, PaperCaseAHydraulicKalmanFilter) {
   const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_a.yaml"));
   const SilResult r = run_sil(sc, options());
@@ -140,7 +140,7 @@ TEST(ClosedLoop, PaperCaseAHydraulicKalmanFilter) {
 // Paper case B (config/scenarios/paper_case_b.yaml), asserting the case B thresholds:
 // all three pushes (30 N s +x, 57.5 N s +y, 75 N s -z at 1 m/s) survived, no fall, and the
 // commanded speed regained within the paper's 3 s of each. Measured on seeds 1-10: no fall,
-// recovery 1.1 / 1.1-1.3 / 1.4-1.7 s.
+// recovery 1.0-1.1 / 1.2-1.3 / 1.4-1.8 s.
 TEST(ClosedLoop, PaperCaseBHydraulicKalmanFilter) {
   const Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_b.yaml"));
   const SilResult r = run_sil(sc, options());
