@@ -125,7 +125,7 @@ def settings_yaml(p):
         f"gait: {{swing_duration_s: {t_sw!r}, stance_duration_s: {t_sw!r}, "
         f"contact_on_N: {p['gait.contact_on_N']!r}, contact_off_N: {0.5 * p['gait.contact_on_N']!r}, "
         f"early_touchdown_phase: {p['gait.early_touchdown_phase']!r}, "
-        f"expected_touchdown_phase: {p.get('gait.expected_touchdown_phase', 1.0)!r}, "
+        f"expected_touchdown_phase: {p['gait.expected_touchdown_phase']!r}, "
         f"late_touchdown_max_s: {p['gait.late_touchdown_max_s']!r}}}",
         f"foot_placement: {{k_raibert_s: {p['foot_placement.k_raibert_s']!r}, "
         f"k_raibert_lateral_s: {p['foot_placement.k_raibert_lateral_s']!r}, "
