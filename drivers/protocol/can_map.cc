@@ -1,39 +1,11 @@
 #include "drivers/protocol/can_map.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <set>
 #include <stdexcept>
 
+#include "control/yaml/strict_yaml.h"
+
 namespace strider::protocol {
-namespace {
-
-[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& what) {
-  throw std::runtime_error(file + ": key '" + key + "': " + what);
-}
-
-YAML::Node need(const YAML::Node& parent, const std::string& name, const std::string& file, const std::string& key) {
-  const YAML::Node n = parent[name];
-  if (!n) fail(file, key + name, "missing (required)");
-  return n;
-}
-
-template <typename T>
-T scalar(const YAML::Node& n, const std::string& file, const std::string& key, const std::string& expect) {
-  try {
-    return n.as<T>();
-  } catch (const YAML::Exception&) {
-    fail(file, key, "expected " + expect);
-  }
-}
-
-uint8_t id_in(const YAML::Node& n, const std::string& file, const std::string& key, int lo, int hi) {
-  const int v = scalar<int>(n, file, key, "an integer");
-  if (v < lo || v > hi) fail(file, key, "expected an id in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + std::to_string(v));
-  return static_cast<uint8_t>(v);
-}
-
-}  // namespace
 
 int CanMap::find_node(const std::string& name) const {
   for (std::size_t i = 0; i < nodes.size(); ++i)
@@ -48,79 +20,84 @@ int CanMap::find_bus(const std::string& name) const {
 }
 
 CanMap load_can_map(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": cannot load CAN map: " + e.what());
-  }
+  yaml::MapReader root = yaml::YamlFile::load(path).root();
   CanMap m;
-  m.controller_node_id = id_in(need(root, "controller_node_id", path, ""), path, "controller_node_id", 1, 127);
+  m.controller_node_id = static_cast<uint8_t>(root.integer("controller_node_id", 1, 127));
 
-  const YAML::Node buses = need(root, "buses", path, "");
-  if (!buses.IsMap() || buses.size() == 0) fail(path, "buses", "expected a non-empty map of bus name -> {socketcan, bitrate, dbitrate}");
-  for (const auto& kv : buses) {
+  // Buses: name -> {socketcan, bitrate, dbitrate}.
+  yaml::MapReader buses = root.map("buses");
+  if (buses.keys().empty()) root.fail("buses", "expected a non-empty mapping of bus name -> {socketcan, bitrate, dbitrate}");
+  std::vector<std::string> bus_names = buses.keys();
+  for (const std::string& name : bus_names) {
+    yaml::MapReader r = buses.map(name);
     BusSpec b;
-    b.name = kv.first.as<std::string>();
-    const std::string k = "buses." + b.name + ".";
-    b.socketcan = scalar<std::string>(need(kv.second, "socketcan", path, k), path, k + "socketcan", "an interface name");
-    b.bitrate = scalar<uint32_t>(need(kv.second, "bitrate", path, k), path, k + "bitrate", "bit/s (unsigned)");
-    b.dbitrate = scalar<uint32_t>(need(kv.second, "dbitrate", path, k), path, k + "dbitrate", "bit/s (unsigned)");
-    if (b.bitrate < 10000 || b.bitrate > 1000000) fail(path, k + "bitrate", "expected 10000..1000000 bit/s");
-    if (b.dbitrate < b.bitrate || b.dbitrate > 8000000) fail(path, k + "dbitrate", "expected bitrate..8000000 bit/s");
+    b.name = name;
+    b.socketcan = r.string("socketcan");
+    b.bitrate = r.integer<uint32_t>("bitrate", 10000, 1000000);
+    b.dbitrate = r.integer<uint32_t>("dbitrate", b.bitrate, 8000000);
+    r.finish();
     m.buses.push_back(b);
   }
+  buses.finish();
 
-  const YAML::Node nodes = need(root, "nodes", path, "");
-  if (!nodes.IsMap()) fail(path, "nodes", "expected a map of node name -> {bus, node_id, kind}");
+  // Nodes: name -> {bus, node_id, kind}; a node id is unique on its bus.
+  yaml::MapReader nodes = root.map("nodes");
   std::set<std::pair<int, int>> used;  // (bus, node id)
-  for (const auto& kv : nodes) {
+  for (const std::string& name : nodes.keys()) {
+    yaml::MapReader r = nodes.map(name);
     NodeSpec n;
-    n.name = kv.first.as<std::string>();
-    const std::string k = "nodes." + n.name + ".";
-    const std::string bus = scalar<std::string>(need(kv.second, "bus", path, k), path, k + "bus", "a bus name");
+    n.name = name;
+    const std::string bus = r.one_of("bus", bus_names);
     n.bus = m.find_bus(bus);
-    if (n.bus < 0) fail(path, k + "bus", "expected one of the buses, got '" + bus + "'");
-    n.node_id = id_in(need(kv.second, "node_id", path, k), path, k + "node_id", 1, 127);
-    const std::string kind = scalar<std::string>(need(kv.second, "kind", path, k), path, k + "kind", "valve|foot_motor|imu");
-    if (kind == "valve") n.kind = NodeKind::kValve;
-    else if (kind == "foot_motor") n.kind = NodeKind::kFootMotor;
-    else if (kind == "imu") n.kind = NodeKind::kImu;
-    else fail(path, k + "kind", "expected valve|foot_motor|imu, got '" + kind + "'");
-    if (n.node_id == m.controller_node_id) fail(path, k + "node_id", "collides with controller_node_id");
-    if (!used.insert({n.bus, n.node_id}).second) fail(path, k + "node_id", "duplicate node id on bus '" + bus + "'");
+    n.node_id = static_cast<uint8_t>(r.integer("node_id", 1, 127));
+    const std::string kind = r.one_of("kind", {"valve", "foot_motor", "imu"});
+    n.kind = kind == "valve" ? NodeKind::kValve : kind == "foot_motor" ? NodeKind::kFootMotor : NodeKind::kImu;
+    if (n.node_id == m.controller_node_id)
+      r.fail("node_id", "expected an id other than controller_node_id, got " + std::to_string(n.node_id));
+    if (!used.insert({n.bus, n.node_id}).second)
+      r.fail("node_id", "duplicate node id " + std::to_string(n.node_id) + " on bus '" + bus + "'");
+    r.finish();
     m.nodes.push_back(n);
   }
+  nodes.finish();
 
-  const YAML::Node legs = need(root, "legs", path, "");
-  if (!legs.IsMap()) fail(path, "legs", "expected a map of leg name -> {bus, group_id, valves, foot}");
-  for (const auto& kv : legs) {
+  // Legs: name -> {bus, group_id, valves (hip_yaw, hip_roll, hip_pitch, knee), foot}.
+  yaml::MapReader legs = root.map("legs");
+  for (const std::string& name : legs.keys()) {
+    yaml::MapReader r = legs.map(name);
     LegSpec l;
-    l.name = kv.first.as<std::string>();
-    const std::string k = "legs." + l.name + ".";
-    const std::string bus = scalar<std::string>(need(kv.second, "bus", path, k), path, k + "bus", "a bus name");
+    l.name = name;
+    const std::string bus = r.one_of("bus", bus_names);
     l.bus = m.find_bus(bus);
-    if (l.bus < 0) fail(path, k + "bus", "expected one of the buses, got '" + bus + "'");
-    l.group_id = id_in(need(kv.second, "group_id", path, k), path, k + "group_id", 1, 127);
+    l.group_id = static_cast<uint8_t>(r.integer("group_id", 1, 127));
     if (used.count({l.bus, l.group_id}) || l.group_id == m.controller_node_id)
-      fail(path, k + "group_id", "must not be a node id in use on bus '" + bus + "'");
-    const YAML::Node valves = need(kv.second, "valves", path, k);
-    if (!valves.IsSequence() || valves.size() != kValvesPerLeg)
-      fail(path, k + "valves", "expected a list of 4 joint names (hip_yaw, hip_roll, hip_pitch, knee order)");
-    auto node_on_leg = [&](const std::string& name, const std::string& key, NodeKind kind) {
-      const int i = m.find_node(name);
-      if (i < 0) fail(path, key, "names no node: '" + name + "'");
-      if (m.nodes[i].bus != l.bus) fail(path, key, "node '" + name + "' is on another bus than the leg");
-      if (m.nodes[i].kind != kind) fail(path, key, "node '" + name + "' has the wrong kind");
-      return i;
+      r.fail("group_id", "expected an id no node uses on bus '" + bus + "', got " + std::to_string(l.group_id));
+    // What is wrong with `node` as this leg's node of `kind` ("" if nothing).
+    auto problem = [&](const std::string& node, NodeKind kind) -> std::string {
+      const int i = m.find_node(node);
+      if (i < 0) return "expected a node of the map, got '" + node + "'";
+      if (m.nodes[i].bus != l.bus) return "expected a node on the leg's bus '" + bus + "', got '" + node + "'";
+      if (m.nodes[i].kind != kind)
+        return std::string("expected a ") + (kind == NodeKind::kValve ? "valve" : "foot_motor") + " node, got '" + node + "'";
+      return "";
     };
-    for (int j = 0; j < kValvesPerLeg; ++j)
-      l.valve_nodes[j] = node_on_leg(scalar<std::string>(valves[j], path, k + "valves", "a joint name"),
-                                     k + "valves[" + std::to_string(j) + "]", NodeKind::kValve);
-    l.foot_node = node_on_leg(scalar<std::string>(need(kv.second, "foot", path, k), path, k + "foot", "a joint name"),
-                              k + "foot", NodeKind::kFootMotor);
+    yaml::SequenceReader valves = r.sequence("valves");
+    if (valves.size() != kValvesPerLeg)
+      valves.fail("expected a list of 4 joint names (hip_yaw, hip_roll, hip_pitch, knee order), got " +
+                  std::to_string(valves.size()) + " elements");
+    for (int j = 0; j < kValvesPerLeg; ++j) {
+      const std::string node = valves.string(j);
+      if (const std::string p = problem(node, NodeKind::kValve); !p.empty()) valves.fail(j, p);
+      l.valve_nodes[j] = m.find_node(node);
+    }
+    const std::string foot = r.string("foot");
+    if (const std::string p = problem(foot, NodeKind::kFootMotor); !p.empty()) r.fail("foot", p);
+    l.foot_node = m.find_node(foot);
+    r.finish();
     m.legs.push_back(l);
   }
+  legs.finish();
+  root.finish();
   return m;
 }
 

@@ -66,17 +66,17 @@ TEST(CanMap, BadFilesNameTheKey) {
   const std::string path = test::binary_path("can_map_bad_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(path) << kGood;
   EXPECT_NO_THROW(load_can_map(path));
-  EXPECT_NE(error_of(with("controller_node_id: 1\n", "")).find("'controller_node_id': missing"), std::string::npos);
+  EXPECT_NE(error_of(with("controller_node_id: 1\n", "")).find(": controller_node_id: missing (required)"), std::string::npos);
   EXPECT_NE(error_of(with("bitrate: 1000000", "bitrate: fast")).find("buses.a.bitrate"), std::string::npos);
   EXPECT_NE(error_of(with("bitrate: 1000000", "bitrate: 2000000")).find("buses.a.bitrate"), std::string::npos);
   EXPECT_NE(error_of(with("h1: {bus: a", "h1: {bus: b")).find("nodes.h1.bus"), std::string::npos);
-  EXPECT_NE(error_of(with("node_id: 3", "node_id: 2")).find("nodes.h2.node_id': duplicate"), std::string::npos);
+  EXPECT_NE(error_of(with("node_id: 3", "node_id: 2")).find("nodes.h2.node_id: duplicate"), std::string::npos);
   EXPECT_NE(error_of(with("node_id: 3", "node_id: 200")).find("nodes.h2.node_id"), std::string::npos);
   EXPECT_NE(error_of(with("kind: foot_motor", "kind: pump")).find("nodes.f.kind"), std::string::npos);
   EXPECT_NE(error_of(with("group_id: 16", "group_id: 2")).find("legs.l.group_id"), std::string::npos);
   EXPECT_NE(error_of(with("[h1, h2, h3, h4]", "[h1, h2, h3]")).find("legs.l.valves"), std::string::npos);
   EXPECT_NE(error_of(with("foot: f", "foot: h1")).find("legs.l.foot"), std::string::npos);
-  EXPECT_NE(error_of("buses: [").find("cannot load"), std::string::npos);
+  EXPECT_NE(error_of("buses: [").find("cannot parse"), std::string::npos);
 }
 
 }  // namespace

@@ -73,7 +73,7 @@ TEST(Scenario, BadInputNamesFileAndKey) {
             std::string::npos);
   EXPECT_NE(error_of(base + "plant: {actuator: electric}\n").find("plant.actuator"), std::string::npos);
   EXPECT_NE(error_of(base + "plant: {mass: 3}\n").find("plant.mass: unknown key"), std::string::npos);
-  EXPECT_NE(error_of("name: [\n").find("not valid YAML"), std::string::npos);
+  EXPECT_NE(error_of("name: [\n").find("cannot parse"), std::string::npos);
 }
 
 TEST(Scenario, ShippedScenariosLoad) {

@@ -1,0 +1,1 @@
+strider_add_test(NAME test_daemon_config SOURCES test_daemon_config.cc LIBS strider_daemon_config LABELS unit)
