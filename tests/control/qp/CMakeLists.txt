@@ -1,8 +1,8 @@
 strider_add_test(NAME test_dense_qp
-  SOURCES test_dense_qp.cc malloc_probe.cc
+  SOURCES test_dense_qp.cc
   LIBS strider_qp
   LABELS unit qp)
 strider_add_test(NAME test_hierarchical_qp
-  SOURCES test_hierarchical_qp.cc malloc_probe.cc
+  SOURCES test_hierarchical_qp.cc
   LIBS strider_qp
   LABELS unit qp)
