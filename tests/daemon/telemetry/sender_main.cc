@@ -1,0 +1,71 @@
+// dds_test_sender: the other process of the cross-process DDS tests (tests only).
+//
+//   dds_test_sender commands DOMAIN CONFIG SENDER COUNT
+//     waits (10 s) for one command reader, writes COUNT commands (test_patterns.h), waits
+//     (10 s) for their acknowledgements, exits 0.
+//   dds_test_sender faults DOMAIN CONFIG SOURCE COUNT
+//     writes COUNT fault events at once (no reader yet), prints "written", then waits (10 s
+//     each) for a reader, its acknowledgements and for the reader to go away again, exits 0.
+//     The writer must outlive the acknowledgements: Cyclone 0.10 acknowledges a late joiner's
+//     history on receipt but delivers it only once the reader is in sync with the writer, and
+//     drops what it holds if the writer disappears first.
+// Exit codes: 1 bad arguments or set-up error, 2 no reader matched, 3 write failed, 4 no acks,
+// 5 the reader did not go away.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <thread>
+
+#include "daemon/telemetry/dds_domain.h"
+#include "daemon/telemetry/topics.h"
+#include "tests/daemon/telemetry/test_patterns.h"
+
+namespace {
+
+constexpr double kWaitS = 10.0;  // generous: discovery on loopback takes well under 1 s
+
+int send_commands(const strider::dds::DdsDomain& domain, const std::string& sender, int count) {
+  strider::dds::CommandWriter writer(domain);
+  if (!writer.wait_for_readers(1, kWaitS)) return 2;
+  for (int i = 0; i < count; ++i)
+    if (!writer.write(strider::dds::test::command_pattern(sender, i))) return 3;
+  return writer.wait_for_acks(kWaitS) ? 0 : 4;
+}
+
+int send_faults(const strider::dds::DdsDomain& domain, const std::string& source, int count) {
+  strider::dds::FaultWriter writer(domain);
+  for (int i = 0; i < count; ++i)
+    if (!writer.write(strider::dds::test::fault_pattern(source, i))) return 3;
+  std::printf("written\n");
+  std::fflush(stdout);
+  if (!writer.wait_for_readers(1, kWaitS)) return 2;
+  if (!writer.wait_for_acks(kWaitS)) return 4;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(kWaitS);
+  while (writer.matched_readers() != 0) {
+    if (std::chrono::steady_clock::now() > deadline) return 5;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 6) {
+    std::fprintf(stderr, "usage: %s commands|faults DOMAIN CONFIG SENDER COUNT\n", argv[0]);
+    return 1;
+  }
+  const std::string what = argv[1];
+  try {
+    const strider::dds::DdsDomain domain(strider::dds::DdsSettings{std::atoi(argv[2]), argv[3]});
+    if (what == "commands") return send_commands(domain, argv[4], std::atoi(argv[5]));
+    if (what == "faults") return send_faults(domain, argv[4], std::atoi(argv[5]));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dds_test_sender: %s\n", e.what());
+    return 1;
+  }
+  std::fprintf(stderr, "dds_test_sender: unknown mode '%s'\n", what.c_str());
+  return 1;
+}
