@@ -1,7 +1,8 @@
 // strider-plant: simulates the robot (PlantSim) and speaks its CAN protocol
 // (DeviceEmulator) on the buses of config/can/can_map.yaml.
-#include <yaml-cpp/yaml.h>
+#include <sched.h>
 
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -15,6 +16,7 @@
 #include "control/robot/load_robot_config.h"
 #include "drivers/can/open_can_bus.h"
 #include "drivers/protocol/can_map.h"
+#include "sim_plant/app/plant_scenario.h"
 #include "sim_plant/can/device_emulator.h"
 #include "sim_plant/plant/plant_sim.h"
 #include "sim_plant/plant/truth_log.h"
@@ -36,17 +38,25 @@ answers on the CAN bus as the robot's valve nodes, foot motors and IMU would.
                       NAME-<bus>) or socketcan (the interfaces of the CAN map)
   --clock MODE        lockstep (default): one 1 ms servo period per SYNC received on
                       the first bus, deterministic; realtime: physics paced by the
-                      wall clock (CLOCK_MONOTONIC, absolute sleeps)
+                      wall clock (CLOCK_MONOTONIC, absolute sleeps) from the first
+                      SYNC on (before it the plant only answers NMT)
   --scenario FILE     scenario YAML: uses its `plant:` overrides (actuator
-                      hydraulic|ideal, base_mass_scale, friction) and its
-                      `disturbances:` ({t0, t1, force_N: [x, y, z]}, world frame, at
-                      the base CoM); other keys are the scenario runner's
+                      hydraulic|ideal, base_mass_scale, friction; seed is checked,
+                      the noise seed is --seed's) and its `disturbances:` ({t0, t1,
+                      force_N: [x, y, z], point_B: [x, y, z]}, world frame, at the
+                      base CoM unless point_B is given); both checked strictly,
+                      other keys are the scenario runner's
   --truth FILE        ground-truth CSV at 500 Hz (columns in docs/plant.md)
   --can-map FILE      CAN map (default: ../can/can_map.yaml next to the robot YAML)
   --duration S        stop after S simulated seconds (default: run until signalled)
   --seed N            sensor noise seed (default 1)
-  --silence NODE      fault test: NODE (e.g. l_knee) never transmits
-  --garbage NODE      fault test: NODE sends random payloads
+  --priority N        SCHED_FIFO priority of the plant (and of the virtual-bus hubs it
+                      starts), 0 = normal scheduling; default 85 (the robot's nodes are
+                      real-time devices; in lockstep it keeps the cycle short on a loaded
+                      host). Not permitted: one warning, normal scheduling
+  --silence NODE[@T]  fault test: NODE (e.g. l_knee) transmits nothing (from plant
+                      time T s on; default: from power-on)
+  --garbage NODE[@T]  fault test: NODE sends random payloads (from T s on)
   --help              this text
 )";
 
@@ -54,7 +64,8 @@ struct Args {
   std::string robot, bus, clock = "lockstep", scenario, truth, can_map;
   double duration_s = 0.0;
   std::uint64_t seed = 1;
-  std::vector<std::string> silence, garbage;
+  std::vector<std::string> silence, garbage;   ///< NODE or NODE@T_s
+  int priority = -1;                           ///< SCHED_FIFO priority; -1: 85 on the real-time clock, else 0
 };
 
 Args parse(int argc, char** argv) {
@@ -75,6 +86,10 @@ Args parse(int argc, char** argv) {
     else if (k == "--can-map") a.can_map = v;
     else if (k == "--duration") a.duration_s = std::stod(v);
     else if (k == "--seed") a.seed = std::stoull(v);
+    else if (k == "--priority") {
+      a.priority = std::stoi(v);
+      if (a.priority < 0 || a.priority > 99) throw std::invalid_argument("--priority: expected 0..99, got " + v);
+    }
     else if (k == "--silence") a.silence.push_back(v);
     else if (k == "--garbage") a.garbage.push_back(v);
     else throw std::invalid_argument("unknown option " + k + " (see --help)");
@@ -84,45 +99,6 @@ Args parse(int argc, char** argv) {
   if (a.can_map.empty())
     a.can_map = (std::filesystem::path(a.robot).parent_path() / ".." / "can" / "can_map.yaml").lexically_normal().string();
   return a;
-}
-
-// Scenario: plant overrides and disturbances only.
-void apply_scenario(const std::string& path, plant::PlantOptions& opt, std::vector<plant::Disturbance>& dist) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": cannot read scenario: " + e.what());
-  }
-  auto num = [&](const YAML::Node& n, const std::string& key) {
-    try {
-      return n.as<double>();
-    } catch (const YAML::Exception&) {
-      throw std::runtime_error(path + ": " + key + ": expected a number");
-    }
-  };
-  if (const auto p = root["plant"]) {
-    if (const auto a = p["actuator"]) {
-      const auto s = a.as<std::string>();
-      if (s == "hydraulic") opt.actuator = plant::ActuatorKind::kHydraulic;
-      else if (s == "ideal") opt.actuator = plant::ActuatorKind::kIdeal;
-      else throw std::runtime_error(path + ": plant.actuator: expected hydraulic or ideal");
-    }
-    if (p["base_mass_scale"]) opt.base_mass_scale = num(p["base_mass_scale"], "plant.base_mass_scale");
-    if (p["friction"]) opt.friction = num(p["friction"], "plant.friction");
-  }
-  if (const auto d = root["disturbances"]) {
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      const std::string key = "disturbances[" + std::to_string(i) + "]";
-      plant::Disturbance x;
-      x.t0_s = num(d[i]["t0"], key + ".t0");
-      x.t1_s = num(d[i]["t1"], key + ".t1");
-      const auto f = d[i]["force_N"];
-      if (!f || !f.IsSequence() || f.size() != 3) throw std::runtime_error(path + ": " + key + ".force_N: expected [x, y, z]");
-      for (int k = 0; k < 3; ++k) x.force_W_N[k] = num(f[k], key + ".force_N");
-      dist.push_back(x);
-    }
-  }
 }
 
 double monotonic_s() {
@@ -135,17 +111,33 @@ int run(const Args& a) {
   const robot::RobotConfig robot_cfg = robot::load_robot_config(a.robot);
   const protocol::CanMap map = protocol::load_can_map(a.can_map);
   plant::PlantOptions opt;
-  opt.seed = a.seed;
-  std::vector<plant::Disturbance> dist;
-  if (!a.scenario.empty()) apply_scenario(a.scenario, opt, dist);
+  plant::PlantScenario scenario;
+  if (!a.scenario.empty()) {
+    scenario = plant::load_plant_scenario(a.scenario);
+    opt.actuator = scenario.actuator;
+    opt.base_mass_scale = scenario.base_mass_scale;
+    opt.friction = scenario.friction;
+  }
+  opt.seed = a.seed;  // the noise seed is --seed's (the scenario runner passes plant.seed there)
 
   plant::PlantSim sim;
   sim.configure(robot_cfg, opt);
-  for (auto& d : dist) {
-    d.point_B_m = sim.base_com_B();
-    if (!sim.add_disturbance(d)) throw std::runtime_error("too many disturbances");
+  for (const plant::ScenarioDisturbance& d : scenario.disturbances) {
+    const plant::Disturbance push{d.t0_s, d.t1_s, d.force_W_N, d.point_B_m.value_or(sim.base_com_B())};
+    if (!sim.add_disturbance(push)) throw std::runtime_error("too many disturbances");
   }
 
+  // The plant stands in for the robot's nodes, which answer a SYNC within microseconds; under
+  // normal scheduling a loaded host delays that by milliseconds. Set before the buses are
+  // opened, so virtual-bus hubs forked here inherit it.
+  const int priority = a.priority >= 0 ? a.priority : 85;
+  if (priority > 0) {
+    sched_param sp{};
+    sp.sched_priority = priority;
+    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0)
+      std::fprintf(stderr, "strider-plant: warning: SCHED_FIFO %d not permitted (%s): normal scheduling, replies may be late\n",
+                   priority, std::strerror(errno));
+  }
   std::vector<std::unique_ptr<can::CanBus>> owned;
   std::vector<can::CanBus*> buses;
   for (int b = 0; b < static_cast<int>(map.buses.size()); ++b) {
@@ -155,8 +147,32 @@ int run(const Args& a) {
     std::fprintf(stderr, "strider-plant: bus %s on %s\n", map.buses[b].name.c_str(), uri.c_str());
   }
   plant::DeviceEmulator emu(map, buses);
-  for (const auto& n : a.silence) emu.set_silent(n, true);
-  for (const auto& n : a.garbage) emu.set_garbage(n, true);
+  emu.set_cycle_hold(a.clock == "lockstep");
+  // Fault injection, at power-on or from a plant time on (NODE@T).
+  struct TimedFault {
+    std::string node;
+    double t_s;
+    bool garbage;
+  };
+  std::vector<TimedFault> timed;
+  for (const bool garbage : {false, true})
+    for (const std::string& spec : garbage ? a.garbage : a.silence) {
+      const auto at = spec.find('@');
+      const std::string node = spec.substr(0, at);
+      double t = 0.0;
+      if (at != std::string::npos) {
+        char* end = nullptr;
+        t = std::strtod(spec.c_str() + at + 1, &end);
+        if (!end || *end || !(t >= 0.0)) throw std::invalid_argument(spec + ": expected NODE@T with T >= 0 s");
+      }
+      if (t <= 0.0) {
+        if (garbage) emu.set_garbage(node, true);
+        else emu.set_silent(node, true);
+      } else {
+        if (map.find_node(node) < 0) throw std::invalid_argument(spec + ": no node '" + node + "' in the CAN map");
+        timed.push_back({node, t, garbage});
+      }
+    }
   std::optional<plant::TruthLog> truth;
   if (!a.truth.empty()) truth.emplace(a.truth, 2);
 
@@ -173,26 +189,58 @@ int run(const Args& a) {
       return false;
     }
     emu.set_sensors(sim.sensors(), sim.truth().spool);
+    for (auto it = timed.begin(); it != timed.end();) {
+      if (sim.time_s() + 1e-9 < it->t_s) {
+        ++it;
+        continue;
+      }
+      if (it->garbage) emu.set_garbage(it->node, true);
+      else emu.set_silent(it->node, true);
+      std::fprintf(stderr, "strider-plant: t = %.3f s: %s %s\n", sim.time_s(), it->node.c_str(),
+                   it->garbage ? "sends garbage" : "silenced");
+      it = timed.erase(it);
+    }
     emu.service(sim.time_s());
     if (truth) truth->write(sim.truth());
     return true;
   };
   const bool lockstep = a.clock == "lockstep";
+  bool clock_started = false;
   timespec next;
   clock_gettime(CLOCK_MONOTONIC, &next);
   const double wall0 = monotonic_s();
   while (!g_stop && (a.duration_s <= 0.0 || sim.time_s() < a.duration_s - 1e-9)) {
     if (lockstep) {
-      // One servo period per SYNC on the first bus; other traffic is handled as it comes.
-      const int syncs = emu.wait(sim.time_s(), 0, 100'000'000);
-      if (syncs == 0) emu.service(sim.time_s());
-      for (int k = 0; k < syncs; ++k)
+      // One servo period per SYNC, once every bus has seen it: each node answers SYNC k from
+      // the sample at t_k, then physics steps to t_k+1 (other traffic is handled as it comes).
+      emu.wait_any(sim.time_s(), 100'000'000);
+      if (!emu.cycle_ready()) emu.service(sim.time_s());
+      while (emu.cycle_ready() && (a.duration_s <= 0.0 || sim.time_s() < a.duration_s - 1e-9)) {
         if (!step_once()) return 2;
+        emu.consume_cycle();
+        emu.poll(sim.time_s());
+      }
+    } else if (!clock_started) {
+      // Real time starts with the controller's first SYNC (the plant's t = 0 is the
+      // daemon's first servo tick, as in lockstep); until then NMT and heartbeats only.
+      if (emu.wait(sim.time_s(), 0, 10'000'000) > 0) {
+        clock_started = true;
+        clock_gettime(CLOCK_MONOTONIC, &next);
+        if (!step_once()) return 2;
+      }
     } else {
+      // Answer frames as they arrive (SYNC with the latest sample) until the period's end,
+      // then step the physics.
       next.tv_nsec += 1'000'000;
       if (next.tv_nsec >= 1'000'000'000) next.tv_nsec -= 1'000'000'000, ++next.tv_sec;
-      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
-      emu.poll(sim.time_s());
+      const std::int64_t end_ns = static_cast<std::int64_t>(next.tv_sec) * 1'000'000'000 + next.tv_nsec;
+      for (;;) {
+        timespec now;
+        clock_gettime(CLOCK_MONOTONIC, &now);
+        const std::int64_t left = end_ns - (static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec);
+        if (left <= 0) break;
+        emu.wait_any(sim.time_s(), left);
+      }
       if (!step_once()) return 2;
     }
   }

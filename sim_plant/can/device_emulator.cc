@@ -1,5 +1,8 @@
 #include "sim_plant/can/device_emulator.h"
 
+#include <poll.h>
+
+#include <algorithm>
 #include <stdexcept>
 
 #include "drivers/protocol/cia408.h"
@@ -23,7 +26,8 @@ int index_of(const Names& names, const std::string& name) {
 
 DeviceEmulator::DeviceEmulator(const protocol::CanMap& map, std::vector<can::CanBus*> buses,
                                const EmulatorOptions& options)
-    : map_(map), buses_(std::move(buses)), options_(options), nodes_(map.nodes.size()) {
+    : map_(map), buses_(std::move(buses)), options_(options), nodes_(map.nodes.size()),
+      syncs_seen_(map.buses.size(), 0) {
   if (buses_.size() != map_.buses.size()) throw std::runtime_error("DeviceEmulator: one open bus per CAN map bus needed");
   std::array<bool, kNumHydraulic> hyd{};
   std::array<bool, kNumAnkles> ank{};
@@ -73,8 +77,9 @@ void DeviceEmulator::send(int node, can::CanFrame& f) {
 int DeviceEmulator::poll(double t_s, int sync_bus) {
   int syncs = 0;
   can::CanFrame f;
-  for (int b = 0; b < static_cast<int>(buses_.size()); ++b)
-    while (buses_[b]->poll(f) == can::CanStatus::kOk) handle(b, f, t_s, syncs, sync_bus);
+  const auto held = [&] { return cycle_hold_ && cycle_ready(); };
+  for (int b = 0; b < static_cast<int>(buses_.size()) && !held(); ++b)
+    while (!held() && buses_[b]->poll(f) == can::CanStatus::kOk) handle(b, f, t_s, syncs, sync_bus);
   update_commands();
   return syncs;
 }
@@ -84,6 +89,21 @@ int DeviceEmulator::wait(double t_s, int bus, int64_t timeout_ns) {
   can::CanFrame f;
   if (buses_[bus]->receive(f, timeout_ns) == can::CanStatus::kOk) handle(bus, f, t_s, syncs, bus);
   return syncs + poll(t_s, bus);
+}
+
+void DeviceEmulator::wait_any(double t_s, int64_t timeout_ns) {
+  pollfd fds[8];
+  const int n = std::min<int>(static_cast<int>(buses_.size()), 8);
+  for (int b = 0; b < n; ++b) fds[b] = pollfd{buses_[b]->native_handle(), POLLIN, 0};
+  poll(t_s);  // frames the backend already holds are not signalled on the descriptor
+  if (cycle_hold_ && cycle_ready()) return;
+  const timespec ts{static_cast<time_t>(timeout_ns / 1'000'000'000), static_cast<long>(timeout_ns % 1'000'000'000)};
+  ::ppoll(fds, static_cast<nfds_t>(n), &ts, nullptr);
+  poll(t_s);
+}
+
+long DeviceEmulator::syncs_seen_on_all() const {
+  return syncs_seen_.empty() ? 0 : *std::min_element(syncs_seen_.begin(), syncs_seen_.end());
 }
 
 void DeviceEmulator::handle(int bus, const can::CanFrame& f, double t_s, int& syncs, int sync_bus) {
@@ -116,6 +136,7 @@ void DeviceEmulator::handle(int bus, const can::CanFrame& f, double t_s, int& sy
   if (id == 0x080) {  // SYNC
     protocol::SyncMsg m;
     if (protocol::decode(f, m) != protocol::CodecError::kOk) return;
+    ++syncs_seen_[bus];
     if (bus == sync_bus) {
       ++syncs;
       sync_counter_ = m.counter;

@@ -22,8 +22,8 @@
 namespace strider::plant {
 
 struct EmulatorOptions {
-  double heartbeat_period_s = 0.1;     ///< node heartbeat producer period
-  double heartbeat_timeout_s = 0.1;    ///< controller heartbeat consumer time-out
+  double heartbeat_period_s = 0.02;    ///< node heartbeat producer period (50 Hz, docs/can-protocol.md)
+  double heartbeat_timeout_s = 0.05;   ///< controller heartbeat consumer time-out (2.5 controller periods)
 };
 
 class DeviceEmulator {
@@ -40,6 +40,19 @@ class DeviceEmulator {
   int poll(double t_s, int sync_bus = 0);
   /// Wait up to timeout_ns for a frame on bus `bus`, then poll(). Returns SYNCs seen on it.
   int wait(double t_s, int bus, int64_t timeout_ns);
+  /// Wait up to timeout_ns for a frame on any bus, then poll() (sync_bus 0).
+  void wait_any(double t_s, int64_t timeout_ns);
+  /// SYNC frames received on bus `bus` since construction (the lockstep clock: the plant steps
+  /// once every bus has seen the cycle's SYNC, so every node answered it from the same sample).
+  long syncs_seen(int bus) const { return syncs_seen_[bus]; }
+  /// The smallest syncs_seen() over the buses.
+  long syncs_seen_on_all() const;
+  /// Lockstep: once a SYNC completes a cycle (every bus has seen it), poll() handles no more
+  /// frames until consume_cycle(): the plant steps first, so a leg command that answers this
+  /// cycle's feedback can never act in this cycle's period (deterministic timing).
+  void set_cycle_hold(bool on) { cycle_hold_ = on; }
+  bool cycle_ready() const { return syncs_seen_on_all() > cycles_consumed_; }
+  void consume_cycle() { ++cycles_consumed_; }
 
   /// Producer heartbeats and the controller-heartbeat watchdog at time t_s.
   void service(double t_s);
@@ -88,6 +101,9 @@ class DeviceEmulator {
   double last_controller_heartbeat_s_ = 0.0;
   double next_heartbeat_s_ = 0.0;
   uint8_t sync_counter_ = 0;
+  std::vector<long> syncs_seen_;
+  bool cycle_hold_ = false;
+  long cycles_consumed_ = 0;
   uint32_t garbage_state_ = 0x12345678u;
 };
 

@@ -18,6 +18,7 @@
 #include "drivers/protocol/can_map.h"
 #include "drivers/protocol/cia408.h"
 #include "drivers/protocol/codecs.h"
+#include "tests/support/plant_process.h"
 #include "tests/support/test_paths.h"
 
 namespace strider {
@@ -32,25 +33,7 @@ class PlantOnBus : public ::testing::Test {
     base_ = "virtual:plant_test_" + std::to_string(getpid()) + "_" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name();
     for (int b = 0; b < static_cast<int>(map_.buses.size()); ++b) buses_.push_back(can::open_can_bus(protocol::bus_uri(base_, map_, b)));
-    std::vector<std::string> args = {test::binary_path("bin/strider-plant"), "--robot",
-                                     test::source_path("config/robot/strider.yaml"), "--bus", base_, "--clock", "lockstep"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    pid_ = fork();
-    ASSERT_GE(pid_, 0);
-    if (pid_ == 0) {
-      std::vector<char*> argv;
-      for (auto& s : args) argv.push_back(s.data());
-      argv.push_back(nullptr);
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-  }
-  void TearDown() override {
-    if (pid_ > 0) {
-      kill(pid_, SIGTERM);
-      int st = 0;
-      waitpid(pid_, &st, 0);
-    }
+    plant_ = test::PlantProcess(base_, extra);
   }
 
   int node_index(const std::string& name) const { return map_.find_node(name); }
@@ -118,7 +101,7 @@ class PlantOnBus : public ::testing::Test {
   protocol::CanMap map_;
   std::string base_;
   std::vector<std::unique_ptr<can::CanBus>> buses_;
-  pid_t pid_ = -1;
+  test::PlantProcess plant_;
   uint8_t counter_ = 0;
   int expected_nodes_ = 11;
   std::map<uint8_t, int> heartbeats_, emcy_;
