@@ -1,0 +1,122 @@
+// striderd: the strider controller daemon (docs/daemon.md).
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "daemon/config/daemon_config.h"
+#include "daemon/rt/monotonic_clock.h"
+#include "daemon/striderd/daemon.h"
+
+namespace {
+
+using namespace strider;
+
+constexpr const char* kHelp = R"(usage: striderd --config FILE [options]
+
+The strider controller daemon: the cascade controller of the paper (MPC 100 Hz,
+THOC 500 Hz, hydraulic servo 1 kHz) in fixed-priority threads, talking CANopen to
+the robot's valve nodes, foot motors and IMU (or to strider-plant), taking
+operator commands on DDS strider/command.
+
+  --config FILE        daemon configuration (config/striderd.yaml)
+  --bus URI            base CAN URI, overriding the config's `bus`:
+                       socketcan (the CAN map's can0/can1/can2), or virtual:NAME
+                       (userspace virtual buses NAME-<bus>, this host only)
+  --clock MODE         realtime (CLOCK_MONOTONIC, absolute sleeps) or lockstep
+                       (each servo tick as soon as the plant answered the last)
+  --timed-commands     lockstep only: commands carry t_apply_s and the servo does
+                       not run past the command stream (deterministic test runs)
+  --log-dir DIR        write striderd.csv, faults.log and timing.json there
+  --controller FILE    controller settings YAML, overriding the config's `controller`
+  --dds-domain N       DDS domain id, overriding the config's dds.domain_id
+  --accept-sender ID   take operator commands only from this sender_id (test runs
+                       sharing a DDS domain); default: any sender
+  --no-dds             no DDS (no operator commands: the robot stands)
+  --duration S         stop after S seconds of daemon time (default: until signalled)
+  --help               this text
+
+SIGINT / SIGTERM: the valves are damped, logs flushed, exit status 0.
+)";
+
+volatile std::sig_atomic_t g_stop = 0;
+void on_signal(int) { g_stop = 1; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string config_path;
+  daemon::DaemonOptions opt;
+  double duration_s = 0.0;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string k = argv[i];
+      if (k == "--help" || k == "-h") {
+        std::fputs(kHelp, stdout);
+        return 0;
+      }
+      if (k == "--timed-commands") {
+        opt.timed_commands = true;
+        continue;
+      }
+      if (k == "--no-dds") {
+        opt.dds = false;
+        continue;
+      }
+      if (i + 1 >= argc) throw std::invalid_argument(k + ": missing value (see --help)");
+      const std::string v = argv[++i];
+      if (k == "--config") config_path = v;
+      else if (k == "--bus") opt.bus_uri = v;
+      else if (k == "--clock") opt.clock = v;
+      else if (k == "--log-dir") opt.log_dir = v;
+      else if (k == "--controller") opt.controller_yaml = v;
+      else if (k == "--accept-sender") opt.accept_sender = v;
+      else if (k == "--dds-domain") {
+        char* end = nullptr;
+        const long d = std::strtol(v.c_str(), &end, 10);
+        if (!end || *end || d < 0 || d > 230) throw std::invalid_argument("--dds-domain: expected 0..230, got " + v);
+        opt.dds_domain = static_cast<int>(d);
+      }
+      else if (k == "--duration") {
+        char* end = nullptr;
+        duration_s = std::strtod(v.c_str(), &end);
+        if (!end || *end || !(duration_s > 0.0)) throw std::invalid_argument("--duration: expected seconds > 0, got " + v);
+      } else {
+        throw std::invalid_argument("unknown option " + k + " (see --help)");
+      }
+    }
+    if (config_path.empty()) throw std::invalid_argument("--config FILE is required (see --help)");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "striderd: %s\n", e.what());
+    return 2;
+  }
+
+  try {
+    const daemon::DaemonConfig cfg = daemon::load_daemon_config(config_path);
+    daemon::Daemon d(cfg, opt);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    std::fprintf(stderr, "striderd: %s clock, buses %s\n", d.config().clock.c_str(), d.transport().c_str());
+    d.start();
+    const double period = cfg.servo_period_s;
+    while (!g_stop && !d.stop_requested()) {
+      const timespec ts{0, 10'000'000};
+      nanosleep(&ts, nullptr);
+      if (duration_s > 0.0 && static_cast<double>(d.bus().counters().cycles) * period >= duration_s) break;
+    }
+    d.join();
+    const daemon::DaemonTiming t = d.timing();
+    std::fprintf(stderr,
+                 "striderd: stopped after %llu servo cycles; servo latency p99 %.0f us, compute p99 %.0f us, "
+                 "overruns servo %llu thoc %llu mpc %llu\n",
+                 static_cast<unsigned long long>(d.bus().counters().cycles), t.servo_latency.p99_us,
+                 t.servo_compute.p99_us, static_cast<unsigned long long>(t.servo_overruns),
+                 static_cast<unsigned long long>(t.thoc_overruns), static_cast<unsigned long long>(t.mpc_overruns));
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "striderd: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,152 @@
+#include "daemon/striderd/telemetry_loop.h"
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "daemon/rt/monotonic_clock.h"
+#include "daemon/striderd/daemon.h"
+#include "daemon/telemetry/bounded_string.h"
+
+namespace strider::daemon {
+
+TelemetryLoop::TelemetryLoop(Daemon& d) : d_(d) {
+  const DaemonConfig& c = d.config();
+  limits_.max_vx_mps = c.max_vx_mps;
+  limits_.max_vy_mps = c.max_vy_mps;
+  limits_.max_wz_radps = c.max_wz_radps;
+  if (c.dds_enabled && d.options_.dds) {
+    dds::DdsSettings s;
+    s.domain_id = c.dds_domain_id;
+    s.config_file = c.dds_config_xml;
+    domain_ = std::make_unique<dds::DdsDomain>(s);
+    reader_ = std::make_unique<dds::CommandReader>(*domain_);
+    fault_writer_ = std::make_unique<dds::FaultWriter>(*domain_);
+  }
+  const std::string& dir = d.options_.log_dir.empty() ? c.log_dir : d.options_.log_dir;
+  if (!dir.empty()) {
+    const std::string csv = dir + "/striderd.csv", faults = dir + "/faults.log";
+    csv_ = std::fopen(csv.c_str(), "w");
+    if (!csv_) throw std::runtime_error(csv + ": cannot write: " + std::strerror(errno));
+    fault_log_ = std::fopen(faults.c_str(), "w");
+    if (!fault_log_) throw std::runtime_error(faults + ": cannot write: " + std::strerror(errno));
+    std::fputs("tick,t_s,state,active_faults,vx_cmd_mps,vy_cmd_mps,wz_cmd_radps,vx_est_mps,vy_est_mps,vz_est_mps,"
+               "z_est_m,roll_est_rad,pitch_est_rad,yaw_est_rad,"
+               "mpc_tz_l,mpc_fx_l,mpc_fy_l,mpc_fz_l,mpc_tz_r,mpc_fx_r,mpc_fy_r,mpc_fz_r,"
+               "tot_tz_l,tot_fx_l,tot_fy_l,tot_fz_l,tot_tz_r,tot_fx_r,tot_fy_r,tot_fz_r,"
+               "tau_0,tau_1,tau_2,tau_3,tau_4,tau_5,tau_6,tau_7,taum_0,taum_1,taum_2,taum_3,taum_4,taum_5,taum_6,taum_7,"
+               "spool_0,spool_1,spool_2,spool_3,spool_4,spool_5,spool_6,spool_7,stance_l,stance_r,fz_est_l_N,fz_est_r_N,"
+               "ankle_x_l,ankle_y_l,ankle_z_l,ankle_x_r,ankle_y_r,ankle_z_r,hold_x_l,hold_y_l,hold_z_l,hold_x_r,hold_y_r,"
+               "hold_z_r,res_l1,res_l2,res_l3,res_l4,res_l5,res_l6,plan_age_ms,thoc_solve_us,mpc_solve_us\n",
+               csv_);
+  }
+}
+
+TelemetryLoop::~TelemetryLoop() {
+  if (csv_) std::fclose(csv_);
+  if (fault_log_) std::fclose(fault_log_);
+}
+
+void TelemetryLoop::run() {
+  const std::int64_t period_ns = std::llround(d_.config().telemetry_period_s * 1e9);
+  std::int64_t next = monotonic_ns();
+  std::int64_t last_flush = next;
+  while (!d_.stop_requested()) {
+    next += period_ns;
+    sleep_until_ns(next);
+    step();
+    if (monotonic_ns() - last_flush > 1'000'000'000) {
+      if (csv_) std::fflush(csv_);
+      if (fault_log_) std::fflush(fault_log_);
+      last_flush = monotonic_ns();
+    }
+  }
+}
+
+void TelemetryLoop::step() {
+  // Operator commands: DDS -> validation -> queue -> servo thread's ring (no loss: a full
+  // ring keeps them here).
+  if (reader_) {
+    dds::OperatorCommandMsg in[64];
+    for (;;) {
+      const int n = reader_->take(in, 64);
+      if (n <= 0) break;
+      for (int i = 0; i < n; ++i) {
+        ++received_;
+        OperatorCommand c;
+        char why[160];
+        const std::string& only = d_.options_.accept_sender;
+        if (!only.empty() && only != std::string(dds::bounded_view(in[i].sender_id))) {
+          ++ignored_;  // another runner's stream on the same DDS domain: not ours, not a fault
+          continue;
+        }
+        if (validate_command(in[i], limits_, c, why, sizeof why)) {
+          pending_.push_back(c);
+        } else {
+          ++rejected_;
+          FaultEvent e;
+          e.t_s = static_cast<double>(d_.servo_stats_.cycles.load()) * d_.config_.servo_period_s;
+          e.code = FaultCode::kCommandRejected;
+          std::snprintf(e.text, sizeof e.text, "%.127s", why);
+          report_fault(e, "command");
+        }
+      }
+      if (n < 64) break;
+    }
+  }
+  while (!pending_.empty() && d_.commands_.push(pending_.front())) pending_.pop_front();
+
+  FaultEvent e;
+  while (d_.faults_.pop(e)) report_fault(e, "supervisor");
+  LogRecord r;
+  while (d_.log_.pop(r)) write_log_row(r);
+}
+
+void TelemetryLoop::report_fault(const FaultEvent& e, const char* source) {
+  if (e.code == FaultCode::kStateChange)
+    std::fprintf(stderr, "striderd: t=%.3f s state %s\n", e.t_s, e.text);
+  else
+    std::fprintf(stderr, "striderd: t=%.3f s fault %s %s (source %d): %s\n", e.t_s, to_string(e.code),
+                 e.active ? "raised" : "cleared", e.source, e.text);
+  if (fault_log_)
+    std::fprintf(fault_log_, "%.4f,%s,%u,%d,%d,%s\n", e.t_s, source, static_cast<unsigned>(e.code), e.active ? 1 : 0,
+                 e.source, e.text);
+  if (fault_writer_ && e.code != FaultCode::kStateChange) {  // strider/faults carries faults only
+    dds::FaultEventMsg m;
+    m.t_s = e.t_s;
+    std::snprintf(m.source, sizeof m.source, "%s", source);
+    m.code = static_cast<std::uint32_t>(e.code);
+    m.active = e.active;
+    std::snprintf(m.text, sizeof m.text, "%.24s: %.100s", to_string(e.code), e.text);
+    fault_writer_->write(m);
+  }
+}
+
+void TelemetryLoop::write_log_row(const LogRecord& r) {
+  if (!csv_) return;
+  std::FILE* f = csv_;
+  std::fprintf(f, "%lld,%.4f,%u,%u", static_cast<long long>(r.tick), r.t_s, r.state, r.active_faults);
+  const auto put = [&](const double* v, int n) {
+    for (int i = 0; i < n; ++i) std::fprintf(f, ",%.6g", v[i]);
+  };
+  put(r.cmd.data(), 3);
+  put(r.v_est_W.data(), 3);
+  put(&r.z_est_m, 1);
+  put(r.rpy_est_rad.data(), 3);
+  put(r.f_mpc.data(), 8);
+  put(r.f_total.data(), 8);
+  put(r.tau_Nm.data(), 8);
+  put(r.tau_meas_Nm.data(), 8);
+  put(r.spool.data(), 8);
+  std::fprintf(f, ",%u,%u", r.stance[0], r.stance[1]);
+  put(r.fz_est_N.data(), 2);
+  put(r.p_WA.data(), 6);
+  put(r.foothold_W.data(), 6);
+  put(r.thoc_level_residual.data(), 6);
+  put(&r.plan_age_ms, 1);
+  put(&r.thoc_solve_us, 1);
+  put(&r.mpc_solve_us, 1);
+  std::fputc('\n', f);
+}
+
+}  // namespace strider::daemon

@@ -1,0 +1,181 @@
+#include "daemon/supervisor/supervisor.h"
+
+#include <cstdio>
+#include <cstring>
+
+namespace strider::daemon {
+
+const char* to_string(SupervisorState s) {
+  switch (s) {
+    case SupervisorState::kInit: return "init";
+    case SupervisorState::kWaitNodes: return "wait_nodes";
+    case SupervisorState::kStandUp: return "stand_up";
+    case SupervisorState::kStand: return "stand";
+    case SupervisorState::kWalk: return "walk";
+    case SupervisorState::kDamp: return "damp";
+    case SupervisorState::kEstop: return "estop";
+  }
+  return "unknown";
+}
+
+Supervisor::Supervisor(const SupervisorSettings& settings, FaultRing& faults)
+    : settings_(settings), faults_(faults), fresh_for_s_(settings.deadman_s) {
+  out_.cmd.height_m = settings_.height_m;
+}
+
+void Supervisor::event(double t_s, FaultCode code, bool active, int source, const char* text) {
+  FaultEvent e;
+  e.t_s = t_s;
+  e.code = code;
+  e.active = active;
+  e.source = static_cast<std::int16_t>(source);
+  std::snprintf(e.text, sizeof e.text, "%s", text);
+  if (!faults_.push(e)) ++lost_events_;
+}
+
+void Supervisor::condition(double t_s, FaultCode code, bool on, int source, const char* what) {
+  const std::uint32_t bit = 1u << static_cast<unsigned>(code);
+  const bool was = (out_.active_faults & bit) != 0;
+  if (on == was) return;
+  out_.active_faults ^= bit;
+  char text[96];
+  std::snprintf(text, sizeof text, "%s%s", what, on ? "" : " (cleared)");
+  event(t_s, code, on, source, text);
+}
+
+void Supervisor::enter(SupervisorState s, double t_s) {
+  if (out_.state == s) return;
+  char text[64];
+  std::snprintf(text, sizeof text, "%s -> %s", to_string(out_.state), to_string(s));
+  out_.state = s;
+  state_since_s_ = t_s;
+  event(t_s, FaultCode::kStateChange, true, static_cast<int>(s), text);
+}
+
+void Supervisor::apply_command(double t_s, const OperatorCommand& c) {
+  out_.last_command_seq = c.seq;
+  last_fresh_s_ = t_s;
+  fresh_for_s_ = c.deadline_s > 0.0 ? c.deadline_s : settings_.deadman_s;
+  vx_ = c.vx_mps;
+  vy_ = c.vy_mps;
+  wz_ = c.wz_radps;
+  requested_ = c.mode;
+  if (c.mode == controller::Mode::kEstop) {
+    if (out_.state != SupervisorState::kEstop) event(t_s, FaultCode::kOperatorEstop, true, -1, "operator estop");
+    enter(SupervisorState::kEstop, t_s);
+  } else if (c.mode == controller::Mode::kDamp) {
+    const bool controlled = out_.state == SupervisorState::kStandUp || out_.state == SupervisorState::kStand ||
+                            out_.state == SupervisorState::kWalk || out_.state == SupervisorState::kEstop;
+    if (controlled) {
+      event(t_s, FaultCode::kOperatorDamp, true, -1, "operator damp");
+      enter(SupervisorState::kDamp, t_s);
+    }
+  }
+}
+
+const SupervisorOutput& Supervisor::update(double t_s, const HealthReport& h, const OperatorCommand* cmd) {
+  out_.send_nmt_reset = out_.send_nmt_start = out_.reset_controller = false;
+  if (cmd) apply_command(t_s, *cmd);
+
+  // Fault conditions (node-level ones only once the nodes are up).
+  const bool nodes_up = out_.state != SupervisorState::kInit && out_.state != SupervisorState::kWaitNodes;
+  const bool controlled = out_.state == SupervisorState::kStandUp || out_.state == SupervisorState::kStand ||
+                          out_.state == SupervisorState::kWalk;
+  condition(t_s, FaultCode::kNodeSilent, nodes_up && h.silent_node >= 0, h.silent_node, "node stopped sending TPDO1");
+  condition(t_s, FaultCode::kNodeHeartbeatLost, nodes_up && h.heartbeat_lost_node >= 0, h.heartbeat_lost_node,
+            "node heartbeat lost");
+  condition(t_s, FaultCode::kImuStale, nodes_up && h.imu_stale, -1, "IMU sample too old");
+  condition(t_s, FaultCode::kEstimatorImplausible, controlled && h.estimator_implausible, -1,
+            "estimated roll/pitch implausible");
+  condition(t_s, FaultCode::kJointLimit, nodes_up && h.joint_past_limit >= 0, h.joint_past_limit,
+            "joint past its limit");
+  condition(t_s, FaultCode::kMpcFailed, controlled && h.mpc_failed, -1, "MPC solve failing");
+  condition(t_s, FaultCode::kThocFailed, controlled && h.thoc_failed, -1, "THOC solve failing");
+  condition(t_s, FaultCode::kBusOff, h.bus_off >= 0, h.bus_off, "CAN bus off");
+  if (h.emcy_node >= 0) event(t_s, FaultCode::kNodeEmcy, true, h.emcy_node, "node EMCY");
+  condition(t_s, FaultCode::kTxQueueFull, h.tx_queue_full, -1, "CAN TX queue full, frames dropped");
+  // Faults that force damping (a TX-queue drop or an EMCY is reported, not acted on by itself).
+  constexpr std::uint32_t kDampingFaults =
+      (1u << static_cast<unsigned>(FaultCode::kNodeSilent)) | (1u << static_cast<unsigned>(FaultCode::kNodeHeartbeatLost)) |
+      (1u << static_cast<unsigned>(FaultCode::kImuStale)) |
+      (1u << static_cast<unsigned>(FaultCode::kEstimatorImplausible)) |
+      (1u << static_cast<unsigned>(FaultCode::kJointLimit)) | (1u << static_cast<unsigned>(FaultCode::kMpcFailed)) |
+      (1u << static_cast<unsigned>(FaultCode::kThocFailed)) | (1u << static_cast<unsigned>(FaultCode::kBusOff));
+  const bool faulted = (out_.active_faults & kDampingFaults) != 0;
+
+  switch (out_.state) {
+    case SupervisorState::kInit:
+      out_.send_nmt_reset = true;
+      enter(SupervisorState::kWaitNodes, t_s);
+      break;
+    case SupervisorState::kWaitNodes:
+      if (h.nodes_booted && h.feedback_complete) {
+        out_.reset_controller = true;
+        enter(SupervisorState::kStandUp, t_s);
+      } else if (h.nodes_booted && t_s - state_since_s_ >= 0.0) {
+        out_.send_nmt_start = true;  // repeated until every node answers SYNC
+      } else if (t_s - state_since_s_ > settings_.boot_timeout_s) {
+        event(t_s, FaultCode::kBootTimeout, true, -1, "not every node booted; resetting them again");
+        out_.send_nmt_reset = true;
+        state_since_s_ = t_s;
+      }
+      break;
+    case SupervisorState::kStandUp:
+      if (faulted) {
+        enter(SupervisorState::kDamp, t_s);
+        break;
+      }
+      if (t_s - state_since_s_ < settings_.stand_up_s - 1e-9) break;
+      enter(SupervisorState::kStand, t_s);
+      [[fallthrough]];  // a walk request waiting for the end of stand-up takes effect in this tick
+    case SupervisorState::kStand:
+      if (faulted) enter(SupervisorState::kDamp, t_s);
+      else if (requested_ == controller::Mode::kWalk && t_s - last_fresh_s_ < fresh_for_s_) enter(SupervisorState::kWalk, t_s);
+      break;
+    case SupervisorState::kWalk:
+      if (faulted) {
+        enter(SupervisorState::kDamp, t_s);
+      } else if (requested_ == controller::Mode::kStand) {
+        enter(SupervisorState::kStand, t_s);
+      } else if (t_s - last_fresh_s_ >= fresh_for_s_) {
+        event(t_s, FaultCode::kDeadman, true, -1, "no fresh operator command: stopping");
+        requested_ = controller::Mode::kStand;
+        enter(SupervisorState::kStand, t_s);
+      }
+      break;
+    case SupervisorState::kDamp:
+      if (!faulted && cmd && (cmd->mode == controller::Mode::kStand || cmd->mode == controller::Mode::kWalk) &&
+          h.feedback_complete) {
+        out_.reset_controller = true;
+        enter(SupervisorState::kStandUp, t_s);
+      }
+      break;
+    case SupervisorState::kEstop:
+      break;  // only an operator damp leaves (apply_command)
+  }
+
+  const SupervisorState s = out_.state;
+  out_.controller_active = s == SupervisorState::kStandUp || s == SupervisorState::kStand || s == SupervisorState::kWalk;
+  // Estop damps like damp (a locked hydraulic leg would throw a falling robot around), but
+  // latches: only an explicit operator damp leaves it.
+  out_.damping = s == SupervisorState::kDamp || s == SupervisorState::kEstop;
+  out_.disable_valves = s == SupervisorState::kInit || s == SupervisorState::kWaitNodes;
+  controller::MotionCommand& m = out_.cmd;
+  m.height_m = settings_.height_m;
+  // "Stand" is stepping in place: with passive ankles the double-support stance is an
+  // inverted pendulum in pitch and cannot stand still (docs/controller.md). Double support
+  // (the controller's kStand) only for the estimator's settling in stand_up.
+  m.vx_mps = m.vy_mps = m.wz_radps = 0.0;
+  if (s == SupervisorState::kWalk) {
+    m.mode = controller::Mode::kWalk;
+    m.vx_mps = vx_, m.vy_mps = vy_, m.wz_radps = wz_;
+  } else if (s == SupervisorState::kStand) {
+    m.mode = controller::Mode::kWalk;
+  } else {
+    m.mode = s == SupervisorState::kDamp ? controller::Mode::kDamp
+             : s == SupervisorState::kEstop ? controller::Mode::kEstop : controller::Mode::kStand;
+  }
+  return out_;
+}
+
+}  // namespace strider::daemon

@@ -1,0 +1,228 @@
+// The supervisor's state machine (docs/daemon.md): start-up, operator modes, each fault
+// taking a controlled state to damping in the same tick, deadman, estop latching.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "daemon/supervisor/supervisor.h"
+#include "tests/support/alloc_counter.h"
+
+namespace strider::daemon {
+namespace {
+
+using controller::Mode;
+
+class SupervisorTest : public ::testing::Test {
+ protected:
+  SupervisorTest() : sup(SupervisorSettings{0.05, 0.5, 5.0, 0.75}, faults) {}
+
+  const SupervisorOutput& tick(const HealthReport& h, const OperatorCommand* c = nullptr) {
+    const SupervisorOutput& o = sup.update(t, h, c);
+    t += 0.001;
+    return o;
+  }
+  HealthReport ok() const {
+    HealthReport h;
+    h.nodes_booted = true;
+    h.feedback_complete = true;
+    return h;
+  }
+  OperatorCommand cmd(Mode m, double vx = 0.0) const {
+    OperatorCommand c;
+    c.mode = m;
+    c.vx_mps = vx;
+    return c;
+  }
+  // Through start-up to stand.
+  void to_stand() {
+    HealthReport h;
+    tick(h);  // init -> wait_nodes
+    ASSERT_EQ(sup.state(), SupervisorState::kWaitNodes);
+    h.nodes_booted = true;
+    EXPECT_TRUE(tick(h).send_nmt_start);
+    ASSERT_TRUE(tick(ok()).reset_controller);
+    ASSERT_EQ(sup.state(), SupervisorState::kStandUp);
+    for (int i = 0; i < 60; ++i) tick(ok());
+    ASSERT_EQ(sup.state(), SupervisorState::kStand);
+  }
+  // Fault events (state changes left out).
+  std::vector<FaultEvent> events() {
+    std::vector<FaultEvent> v;
+    FaultEvent e;
+    while (faults.pop(e))
+      if (e.code != FaultCode::kStateChange) v.push_back(e);
+    return v;
+  }
+
+  FaultRing faults;
+  Supervisor sup;
+  double t = 0.0;
+};
+
+TEST_F(SupervisorTest, StartsUpStandsAndWalksOnCommand) {
+  to_stand();
+  OperatorCommand w = cmd(Mode::kWalk, 1.0);
+  const SupervisorOutput& o = tick(ok(), &w);
+  EXPECT_EQ(o.state, SupervisorState::kWalk);
+  EXPECT_EQ(o.cmd.mode, Mode::kWalk);
+  EXPECT_DOUBLE_EQ(o.cmd.vx_mps, 1.0);
+  EXPECT_TRUE(o.controller_active);
+  OperatorCommand s = cmd(Mode::kStand);
+  EXPECT_EQ(tick(ok(), &s).state, SupervisorState::kStand);
+  EXPECT_DOUBLE_EQ(sup.output().cmd.vx_mps, 0.0);
+  // Standing is stepping in place (passive ankles: docs/controller.md).
+  EXPECT_EQ(sup.output().cmd.mode, Mode::kWalk);
+}
+
+TEST_F(SupervisorTest, WalkRequestedDuringStandUpStartsWalkingRightAfterIt) {
+  HealthReport h;
+  tick(h);
+  h.nodes_booted = true;
+  tick(h);
+  OperatorCommand w = cmd(Mode::kWalk, 0.5);
+  tick(ok(), &w);  // reset tick: stand_up
+  ASSERT_EQ(sup.state(), SupervisorState::kStandUp);
+  int walk_tick = -1;
+  for (int i = 1; i < 100 && walk_tick < 0; ++i) {
+    OperatorCommand again = cmd(Mode::kWalk, 0.5);
+    if (tick(ok(), &again).state == SupervisorState::kWalk) walk_tick = i;
+  }
+  // stand_up_s = 0.05 s: walking from the 50th tick after the reset, as CascadeController does.
+  EXPECT_EQ(walk_tick, 50);
+}
+
+// Each fault condition takes walk to damp in the very tick it is reported, and raises one event.
+TEST_F(SupervisorTest, EveryFaultDampsInTheSameTick) {
+  struct Case {
+    const char* name;
+    void (*set)(HealthReport&);
+    FaultCode code;
+  };
+  const Case cases[] = {
+      {"silent node", [](HealthReport& h) { h.silent_node = 3; }, FaultCode::kNodeSilent},
+      {"heartbeat", [](HealthReport& h) { h.heartbeat_lost_node = 1; }, FaultCode::kNodeHeartbeatLost},
+      {"imu", [](HealthReport& h) { h.imu_stale = true; }, FaultCode::kImuStale},
+      {"estimator", [](HealthReport& h) { h.estimator_implausible = true; }, FaultCode::kEstimatorImplausible},
+      {"joint", [](HealthReport& h) { h.joint_past_limit = 5; }, FaultCode::kJointLimit},
+      {"mpc", [](HealthReport& h) { h.mpc_failed = true; }, FaultCode::kMpcFailed},
+      {"thoc", [](HealthReport& h) { h.thoc_failed = true; }, FaultCode::kThocFailed},
+      {"bus off", [](HealthReport& h) { h.bus_off = 0; }, FaultCode::kBusOff},
+  };
+  for (const Case& c : cases) {
+    FaultRing ring;
+    Supervisor s(SupervisorSettings{0.05, 0.5, 5.0, 0.75}, ring);
+    HealthReport h;
+    double tt = 0.0;
+    s.update(tt, h, nullptr);
+    h.nodes_booted = h.feedback_complete = true;
+    s.update(tt += 0.001, h, nullptr);
+    for (int i = 0; i < 60; ++i) s.update(tt += 0.001, h, nullptr);
+    OperatorCommand w;
+    w.mode = Mode::kWalk;
+    s.update(tt += 0.001, h, &w);
+    ASSERT_EQ(s.state(), SupervisorState::kWalk) << c.name;
+    for (FaultEvent x; ring.pop(x);) {
+    }
+    HealthReport bad = h;
+    c.set(bad);
+    const SupervisorOutput& o = s.update(tt += 0.001, bad, nullptr);
+    EXPECT_EQ(o.state, SupervisorState::kDamp) << c.name;
+    EXPECT_TRUE(o.damping) << c.name;
+    EXPECT_FALSE(o.controller_active) << c.name;
+    const auto next_fault = [&](FaultEvent& e) {
+      while (ring.pop(e))
+        if (e.code != FaultCode::kStateChange) return true;
+      return false;
+    };
+    FaultEvent e;
+    ASSERT_TRUE(next_fault(e)) << c.name;
+    EXPECT_EQ(e.code, c.code) << c.name;
+    EXPECT_TRUE(e.active) << c.name;
+    // Cleared on the falling edge, and the robot stays damped until the operator asks.
+    s.update(tt += 0.001, h, nullptr);
+    ASSERT_TRUE(next_fault(e)) << c.name;
+    EXPECT_FALSE(e.active) << c.name;
+    EXPECT_EQ(s.state(), SupervisorState::kDamp) << c.name;
+    OperatorCommand st;
+    st.mode = Mode::kStand;
+    EXPECT_TRUE(s.update(tt += 0.001, h, &st).reset_controller) << c.name;
+    EXPECT_EQ(s.state(), SupervisorState::kStandUp) << c.name;
+  }
+}
+
+TEST_F(SupervisorTest, DampWhileFaultActiveRefusesToStand) {
+  to_stand();
+  HealthReport bad = ok();
+  bad.imu_stale = true;
+  tick(bad);
+  ASSERT_EQ(sup.state(), SupervisorState::kDamp);
+  OperatorCommand st = cmd(Mode::kStand);
+  EXPECT_FALSE(tick(bad, &st).reset_controller);
+  EXPECT_EQ(sup.state(), SupervisorState::kDamp);
+}
+
+TEST_F(SupervisorTest, DeadmanStopsWalkingAfterHalfASecond) {
+  to_stand();
+  OperatorCommand w = cmd(Mode::kWalk, 1.0);
+  tick(ok(), &w);
+  ASSERT_EQ(sup.state(), SupervisorState::kWalk);
+  events();
+  int ticks = 1;
+  while (sup.state() == SupervisorState::kWalk && ticks < 2000) {
+    tick(ok());
+    ++ticks;
+  }
+  EXPECT_EQ(sup.state(), SupervisorState::kStand);
+  EXPECT_NEAR(ticks * 0.001, 0.5, 0.0015);
+  const auto ev = events();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].code, FaultCode::kDeadman);
+}
+
+TEST_F(SupervisorTest, EstopFromWalkLatchesUntilDamp) {
+  to_stand();
+  OperatorCommand w = cmd(Mode::kWalk, 1.0);
+  tick(ok(), &w);
+  OperatorCommand e = cmd(Mode::kEstop);
+  const SupervisorOutput& o = tick(ok(), &e);
+  EXPECT_EQ(o.state, SupervisorState::kEstop);
+  EXPECT_TRUE(o.damping);  // the valves damp in the estop tick itself
+  EXPECT_FALSE(o.controller_active);
+  OperatorCommand st = cmd(Mode::kStand);
+  tick(ok(), &st);
+  EXPECT_EQ(sup.state(), SupervisorState::kEstop);  // stand does not leave estop
+  OperatorCommand d = cmd(Mode::kDamp);
+  tick(ok(), &d);
+  EXPECT_EQ(sup.state(), SupervisorState::kDamp);
+}
+
+// A full CAN TX queue is reported once per episode and does not damp by itself.
+TEST_F(SupervisorTest, TxQueueFullIsReportedOnceAndDoesNotDamp) {
+  to_stand();
+  events();
+  HealthReport h = ok();
+  h.tx_queue_full = true;
+  for (int i = 0; i < 50; ++i) tick(h);
+  EXPECT_EQ(sup.state(), SupervisorState::kStand);
+  tick(ok());
+  const auto ev = events();
+  ASSERT_EQ(ev.size(), 2u);
+  EXPECT_EQ(ev[0].code, FaultCode::kTxQueueFull);
+  EXPECT_TRUE(ev[0].active);
+  EXPECT_FALSE(ev[1].active);
+}
+
+TEST_F(SupervisorTest, UpdateDoesNotAllocate) {
+  to_stand();
+  OperatorCommand w = cmd(Mode::kWalk, 1.0);
+  test::AllocationGuard guard;
+  for (int i = 0; i < 1000; ++i) {
+    HealthReport h = ok();
+    h.imu_stale = (i / 100) % 2 == 1;  // faults raised and cleared
+    tick(h, i % 10 == 0 ? &w : nullptr);
+  }
+  EXPECT_EQ(guard.count(), 0u);
+}
+
+}  // namespace
+}  // namespace strider::daemon
