@@ -17,11 +17,11 @@ sole_height_m: 0.06
 # rad, desired yaw kept within this of the estimate
 max_yaw_lead_rad: 1
 # m, lateral distance kept between the feet in the heading frame (foothold clamp after eq. 17)
-min_step_width_m: 0.08598983784782621
+min_step_width_m: 0.0876220877436395
 # m, swing contact accepted only this close to the stance foot's height
-touchdown_clearance_m: 0.02401599254504385
+touchdown_clearance_m: 0.021768861375336453
 # m, a swing foot this close to the stance foot's height is touched down (kinematic evidence); negative: that far below; -1: off
-ground_contact_clearance_m: 0.010873016588754059
+ground_contact_clearance_m: 0.011732433509198278
 # scale the filter's stance weight by the force-based contact probability (with the momentum observer)
 stance_trust_from_contact_force: false
 # joint torque from pressures less the actuators' modelled seal friction; false: pressures only
@@ -54,13 +54,13 @@ mpc:
   # true: input cost ||u - u_weight||_R about the stance weight share; false: ||u||_R as in eq. 13a
   r_about_weight_share: true
   # friction coefficient (eq. 14b-c), section 6: 0.6
-  mu: 0.4150515524393005
+  mu: 0.44921488432290074
   # |f_x| <= scale mu f_z, lateral rows keep mu (rectangular pyramid; corner inside the ground cone if mu^2 (1 + scale^2) <= mu_g^2); 1: eq. 14b
-  fore_aft_mu_scale: 0.6004330782049442
+  fore_aft_mu_scale: 0.6321234536809845
   # N, normal force lower bound (eq. 14a)
   fz_min_N: 0
   # N, normal force upper bound (eq. 14a), section 6: 600
-  fz_max_N: 1139.9294909535347
+  fz_max_N: 1148.8913493674636
   # m, ankle projection to the toe contact (eq. 14c)
   l_toe_m: 0.12
   # m, ankle projection to the heel contact (eq. 14c)
@@ -69,51 +69,51 @@ mpc:
 # Gait scheduler: alternating single support (time-sharing control), section 6.
 gait:
   # s, swing duration T_sw (eq. 18 phase m = t / T_sw), section 6: at most 0.25
-  swing_duration_s: 0.23095215325612295
+  swing_duration_s: 0.2136853437155385
   # s, stance duration of one leg, >= swing; double support (stance - swing) / 2 after touchdown
-  stance_duration_s: 0.23095215325612295
+  stance_duration_s: 0.2136853437155385
   # swing phase from which a contact ends the swing early (before: scuff, ignored)
-  early_touchdown_phase: 0.7070452499132599
+  early_touchdown_phase: 0.6160864286365965
   # swing phase at which touchdown is expected (contact prediction, lift-off timing, eq. 17 timing; not in the paper); 1: the nominal end
-  expected_touchdown_phase: 1
+  expected_touchdown_phase: 0.9521356870851558
   # s, longest wait for contact past the nominal swing end before stance is forced
-  late_touchdown_max_s: 0.08462662277560602
+  late_touchdown_max_s: 0.10575461538306921
   # N, estimated f_z above which a swing foot is in contact
-  contact_on_N: 150.80073966569628
+  contact_on_N: 137.2023030679331
   # N, f_z below which contact is released, < contact_on_N
-  contact_off_N: 75.40036983284814
+  contact_off_N: 68.60115153396654
   # leg that swings first: 0 left, 1 right
   first_swing_leg: 0
 
 # Raibert foot placement, eq. 17.
 foot_placement:
   # s, Raibert velocity-error gain k (eq. 17) along the heading
-  k_raibert_s: 0.1978596710886473
+  k_raibert_s: 0.17826127541588122
   # s, Raibert gain across the heading (not in the paper; = k_raibert_s: eq. 17's single k)
-  k_raibert_lateral_s: 0.22007897553322683
+  k_raibert_lateral_s: 0.22063999129338863
   # m, foothold target below the stance plane (eq. 17 z), paper: 10 mm
   touchdown_depth_m: 0.01
   # m, largest horizontal foothold distance from the hip's ground projection (along the heading)
-  max_step_m: 0.18150783784980137
+  max_step_m: 0.2323068182244167
   # m, largest foothold offset across the heading (step ellipse, not in the paper); = max_step_m: a circle
   max_lateral_step_m: 0.20471219975611538
   # m/s^2, g in the sqrt(z / g) term of eq. 17
   gravity_mps2: 9.81
   # 1/s, gain on the integral of the velocity error added to eq. 17 (not in the paper); 0: off
-  k_integral: 0.0851969237768312
+  k_integral: 0.08044763555778944
   # m, largest foothold offset of the integral term (anti wind-up)
   max_integral_offset_m: 0.1
 
 # Bezier swing trajectory, eq. 18.
 swing:
   # m, control-point height H (eq. 18; apex 0.75 H), section 6: 0.15
-  step_height_m: 0.09026167917315707
+  step_height_m: 0.08
   # swing phase from which foothold replanning is ignored
   replan_freeze_phase: 0.6106574045226286
   # m/s, downward foot speed past the nominal swing end (late touchdown)
   late_extension_speed_mps: 0.3
   # m/s, largest downward foot speed at touchdown (lowers p2 of eq. 18); 0: the paper's p2
-  touchdown_speed_mps: 0.5399186452560856
+  touchdown_speed_mps: 0.5315719611674382
   # swing phase at which the x-y motion ends (x-y on phase min(m / e, 1), not in the paper); 1: eq. 18 on one clock
   xy_end_phase: 0.9738670970113142
   # p1's x-y at p0 (x-y reference starts at rest, peaks mid-swing) instead of the paper's midpoint (starts at its peak)
@@ -122,32 +122,32 @@ swing:
 # Estimator trust in a stance foot being at rest, from the gait timing (docs/estimation.md).
 stance_trust:
   # s, trust in a stance foot rises 0 -> 1 over this time after touchdown (impact, settling)
-  ramp_in_s: 0.017266579682169086
+  ramp_in_s: 0.016945420213279497
   # s, and falls 1 -> 0 over this time before the nominal lift-off (unloading, toe roll)
-  ramp_out_s: 0.026299777266621787
+  ramp_out_s: 0.015465247242508324
 
 # Task-hierarchical whole-body QP (THOC), section 5.3 (eq. 19-32), gains section 6 / docs/thoc.md.
 thoc:
   # 1/s^2, base roll/pitch/yaw stiffness (eq. 24), section 6: 20 diag(3, 3, 1)
-  kp_posture: [71.04885742340714, 71.04885742340714, 140.28287526587013]
+  kp_posture: [59.65678845775723, 59.65678845775723, 133.79570518099734]
   # 1/s, base roll/pitch/yaw damping (eq. 24), section 6: 2 diag(3, 3, 1)
-  kd_posture: [9.98057346272874, 9.98057346272874, 14.02423808094205]
+  kd_posture: [9.971984610722435, 9.971984610722435, 14.9338832246782]
   # 1/s^2, base height stiffness (eq. 24), section 6: 300
-  kp_height: 575.1907221253718
+  kp_height: 577.5806601512267
   # 1/s, base height damping (eq. 24), section 6: 30
-  kd_height: 23.983134118070804
+  kd_height: 24.03290785883445
   # 1/s^2, swing foot [x, y, z, yaw] stiffness (eq. 26); section 6: 5 diag(1, 1, 1, 7), stiffer here
-  kp_swing: [290.5012697704954, 290.5012697704954, 116.14937231102331, 96.83375659016514]
+  kp_swing: [581.5525477484925, 581.5525477484925, 145.38813693712314, 193.85084924949751]
   # 1/s, swing foot [x, y, z, yaw] damping (eq. 26); section 6: 0.5 diag(1, 1, 1, 7), stiffer here
-  kd_swing: [35.40812770220314, 35.40812770220314, 22.38913829690122, 20.44289206036763]
+  kd_swing: [57.852837603018635, 57.852837603018635, 28.926418801509318, 33.40135136348651]
   # friction coefficient of the contact limits (eq. 31d, as eq. 14)
-  mu: 0.4150515524393005
+  mu: 0.44921488432290074
   # |f_x| <= scale mu f_z in eq. 31d, as mpc.fore_aft_mu_scale
-  fore_aft_mu_scale: 0.6004330782049442
+  fore_aft_mu_scale: 0.6321234536809845
   # N, normal force lower bound on f_mpc + delta_f (eq. 31d)
   fz_min_N: 0
   # N, normal force upper bound on f_mpc + delta_f (eq. 31d)
-  fz_max_N: 1139.9294909535347
+  fz_max_N: 1148.8913493674636
   # m, ankle to toe contact (eq. 31d yaw-moment limit)
   l_toe_m: 0.12
   # m, ankle to heel contact (eq. 31d yaw-moment limit)
@@ -160,7 +160,7 @@ thoc:
 # Roll/pitch/yaw integral action into THOC's posture task (eq. 24), mpc_thoc only.
 posture_integral:
   # 1/s^3, integral gains on the heading-frame roll, pitch and yaw error, fed forward into eq. 24 (not in the paper); 0: off
-  ki_per_s3: [2.969130241249697, 2.969130241249697, 0]
+  ki_per_s3: [0, 0, 2.4930477816820082]
   # rad/s^2, largest integral feedforward per axis (anti wind-up)
   max_wdot_radps2: 3
 
@@ -215,7 +215,7 @@ estimator:
     # m, leg-kinematics foot position noise per sample
     kin_position_sigma_m: 0.005
     # m/s, stance foot-velocity noise per sample
-    kin_velocity_sigma_mps: 0.11211153657205251
+    kin_velocity_sigma_mps: 0.11099902739834255
     # m, soft ground-height anchor of stance feet per sample; <= 0: off
     foot_height_sigma_m: 0.02
     # m, height the stance anchor pulls feet to (ankle over the sole: sole_height_m)

@@ -111,8 +111,12 @@ sensors:
 
 # ---- hydraulic torque servo law (control/hydraulics/servo_law.h) --------------
 servo_law:
-  kp: {hip_yaw: 0.114226357222682, hip_roll: 0.114226357222682, hip_pitch: 0.18, knee: 0.218346458271961}  # per joint kind, left and right alike: spool per (force error / stall force); see docs/plant.md
-  ki_per_s: 17.776500750606726   # integral zero at ki/kp = 81 rad/s (knee) to 156 rad/s (hip yaw, roll)
+  # Searched with the controller on the CAN cycle (docs/controller.md "Latency chain", "Tuning"
+  # session 6); the servo closes its loop on the state predicted one period ahead (ServoStage).
+  # hip_pitch held at 0.16 in the final climb: at 0.18 with ki 22.3 a blocked step settled in 49 ms
+  # without the bus delay (32 ms at 0.16) and in 31 ms behind it (test_servo_law, test_chamber_pressure_prediction).
+  kp: {hip_yaw: 0.11069887057911987, hip_roll: 0.11069887057911987, hip_pitch: 0.16, knee: 0.20908661336166795}  # per joint kind, left and right alike: spool per (force error / stall force); see docs/plant.md
+  ki_per_s: 22.338073225576462   # integral zero at ki/kp = 107 rad/s (knee) to 202 rad/s (hip yaw, roll)
   integrator_limit: 0.2
   flow_compensation: 1.0
   friction_compensation: 0.0     # fraction of the seal friction (actuators above) added to the force set-point; 0: off (SIL: the tuned gains rely on the friction's damping)

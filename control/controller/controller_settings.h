@@ -37,17 +37,21 @@ struct ControllerSettings {
   ControllerSettings() {
     estimator.base.ground_height_m = sole_height_m;  // stance anchor: ankle over the sole
     // Friction pyramid inside the ground's cone (mu = 0.6): |f_y| <= mu_plan f_z and |f_x| <=
-    // fore_aft_mu_scale mu_plan f_z; its corner, sqrt(0.411^2 + 0.247^2) = 0.48, stays inside the
+    // fore_aft_mu_scale mu_plan f_z; its corner, sqrt(0.449^2 + 0.284^2) = 0.53, stays inside the
     // cone. The search below gave the lateral rows more friction than the fore-aft ones: wide
     // lateral steps after a side push need |f_y| / f_z up to the step's offset over the height.
     //
     // The rest of this block is the hydraulic robot's tuning, found by hill climbs over these keys
     // in lockstep SIL with the plant's hydraulic actuators and the Kalman filter
-    // (tools/tune/search_gains.py, docs/controller.md "Tuning"): kept is the candidate that meets
-    // the paper's case A thresholds (also held 10 s at 2.5 m/s) and case B's on sensor seeds 1-5,
-    // and steps, walks and turns without a fall; the servo-law gains of config/robot/strider.yaml
-    // were searched with it. Single results are sensitive to small changes (docs/controller.md
-    // "Status"), so the values are kept as measured. Component defaults stay at the paper's values
+    // (tools/tune/search_gains.py, docs/controller.md "Tuning"); the servo-law gains of
+    // config/robot/strider.yaml were searched with it. Session 6 re-searched it on the CAN
+    // cycle's latency chain (docs/controller.md "Latency chain": commands applied at the next
+    // SYNC, THOC and MPC outputs handed on a tick / a release later, values through the CAN
+    // codecs), on which the session-5 values fell in case A at 12.5-13.9 s: kept is the candidate
+    // that meets the paper's case A and case B thresholds on sensor seeds 1-5 and steps and walks
+    // without a fall (swing task twice as stiff: the delayed servo doubled the swing foot's lag).
+    // Single results are sensitive to small changes (docs/controller.md "Status"), so the values
+    // are kept as measured. Component defaults stay at the paper's values
     // where it gives them.
     // The paper's p2 lands the foot at ~1.9 m/s; with the hydraulic legs that bounced the foot for
     // ~50 ms after every touchdown (2-3 kN impacts): swing.touchdown_speed_mps bounds it.
@@ -55,40 +59,41 @@ struct ControllerSettings {
     // rest (swing.start_at_rest). A foot within ground_contact_clearance_m of the stance foot's
     // height counts as down from early_touchdown_phase on (kinematic touchdown; flat ground).
     // f_z max above section 6's 600 N: in single support the 150 N downward push alone needs 590 N.
-    mpc.mu = thoc.mu = 0.4150515524393005;
-    mpc.fore_aft_mu_scale = thoc.fore_aft_mu_scale = 0.6004330782049442;  // |f_x| <= scale mu f_z (more lateral than fore-aft friction)
-    mpc.fz_max_N = thoc.fz_max_N = 1139.9294909535347;  // section 6: 600 N (the -z push needs more)
-    gait.swing_duration_s = gait.stance_duration_s = 0.23095215325612295;  // section 6: at most 0.25 s
-    gait.contact_on_N = 150.80073966569628;
-    gait.contact_off_N = 75.40036983284814;
-    gait.early_touchdown_phase = 0.7070452499132599;
-    gait.late_touchdown_max_s = 0.08462662277560602;
-    foot_placement.k_raibert_s = 0.1978596710886473;
-    foot_placement.k_raibert_lateral_s = 0.22007897553322683;
-    foot_placement.k_integral = 0.0851969237768312;
-    foot_placement.max_step_m = 0.18150783784980137;
+    mpc.mu = thoc.mu = 0.44921488432290074;
+    mpc.fore_aft_mu_scale = thoc.fore_aft_mu_scale = 0.6321234536809845;  // |f_x| <= scale mu f_z (more lateral than fore-aft friction)
+    mpc.fz_max_N = thoc.fz_max_N = 1148.8913493674636;  // section 6: 600 N (the -z push needs more)
+    gait.swing_duration_s = gait.stance_duration_s = 0.2136853437155385;  // section 6: at most 0.25 s
+    gait.contact_on_N = 137.2023030679331;
+    gait.contact_off_N = 68.60115153396654;
+    gait.early_touchdown_phase = 0.6160864286365965;
+    gait.expected_touchdown_phase = 0.9521356870851558;
+    gait.late_touchdown_max_s = 0.10575461538306921;
+    foot_placement.k_raibert_s = 0.17826127541588122;
+    foot_placement.k_raibert_lateral_s = 0.22063999129338863;
+    foot_placement.k_integral = 0.08044763555778944;
+    foot_placement.max_step_m = 0.2323068182244167;
     foot_placement.max_lateral_step_m = 0.20471219975611538;
-    swing.touchdown_speed_mps = 0.5399186452560856;
-    swing.step_height_m = 0.09026167917315707;  // section 6: 0.15 m
+    swing.touchdown_speed_mps = 0.5315719611674382;
+    swing.step_height_m = 0.08;  // section 6: 0.15 m
     swing.replan_freeze_phase = 0.6106574045226286;
     swing.start_at_rest = true;
     swing.xy_end_phase = 0.9738670970113142;
-    stance_trust.ramp_in_s = 0.017266579682169086;
-    stance_trust.ramp_out_s = 0.026299777266621787;
-    thoc.kp_posture = {71.04885742340714, 71.04885742340714, 140.28287526587013};
-    thoc.kd_posture = {9.98057346272874, 9.98057346272874, 14.02423808094205};
-    thoc.kp_height = 575.1907221253718;
-    thoc.kd_height = 23.983134118070804;
-    thoc.kp_swing = {290.5012697704954, 290.5012697704954, 116.14937231102331, 96.83375659016514};
-    thoc.kd_swing = {35.40812770220314, 35.40812770220314, 22.38913829690122, 20.44289206036763};
-    estimator.base.kin_velocity_sigma_mps = 0.11211153657205251;
+    stance_trust.ramp_in_s = 0.016945420213279497;
+    stance_trust.ramp_out_s = 0.015465247242508324;
+    thoc.kp_posture = {59.65678845775723, 59.65678845775723, 133.79570518099734};
+    thoc.kd_posture = {9.971984610722435, 9.971984610722435, 14.9338832246782};
+    thoc.kp_height = 577.5806601512267;
+    thoc.kd_height = 24.03290785883445;
+    thoc.kp_swing = {581.5525477484925, 581.5525477484925, 145.38813693712314, 193.85084924949751};
+    thoc.kd_swing = {57.852837603018635, 57.852837603018635, 28.926418801509318, 33.40135136348651};
+    estimator.base.kin_velocity_sigma_mps = 0.11099902739834255;
     contact_force.momentum_observer_gain_per_s = 41.54453681959991;
-    min_step_width_m = 0.08598983784782621;
-    touchdown_clearance_m = 0.02401599254504385;
-    ground_contact_clearance_m = 0.010873016588754059;
+    min_step_width_m = 0.0876220877436395;
+    touchdown_clearance_m = 0.021768861375336453;
+    ground_contact_clearance_m = 0.011732433509198278;
     stance_trust_from_contact_force = false;
     plan_next_while_swinging = true;
-    posture_integral.ki_per_s3 = {2.969130241249697, 2.969130241249697, 0.0};
+    posture_integral.ki_per_s3 = {0.0, 0.0, 2.4930477816820082};
   }
 
   LowerLayer lower_layer = LowerLayer::kThoc;

@@ -1,19 +1,16 @@
 #include "control/controller/load_controller_settings.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include "control/gait/swing_trajectory.h"
+#include "control/yaml/strict_yaml.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <map>
-#include <set>
-#include <sstream>
 #include <stdexcept>
 #include <type_traits>
+#include <span>
 #include <variant>
 
 namespace strider::controller {
@@ -24,15 +21,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // ---------------------------------------------------------------------------
 // Binding table: key path -> field of one ControllerSettings, with its range and comment.
 
-/// Allowed interval of a number (or of every element of a vector); always finite.
-struct Range {
-  double lo = -kInf, hi = kInf;
-  bool lo_open = false, hi_open = false;
-
-  bool contains(double v) const {
-    return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-};
+/// Allowed interval of a number (or of every element of a vector); NaN and inf never inside.
+using Range = yaml::Range;
 
 std::string number_text(double v) {
   char buf[32];
@@ -335,117 +325,52 @@ std::vector<std::string> split_key(const std::string& key) {
 // ---------------------------------------------------------------------------
 // Parsing.
 
-/// Reads one YAML document into one ControllerSettings through the table.
-class Reader {
- public:
-  Reader(const std::string& source, ControllerSettings& s) : source_(source), table_(bind(s)) {
-    for (std::size_t i = 0; i < table_.size(); ++i) {
-      by_key_[table_[i].key] = i;
-      for (std::string p = parent_of(table_[i].key); !p.empty(); p = parent_of(p)) groups_.insert(p);
+/// The field of `b` from key `leaf` of `r` when present (an override), else left as it is.
+void assign(yaml::MapReader& r, const std::string& leaf, const Binding& b) {
+  const std::string expected = describe(b.range, "a finite number");
+  if (auto* d = std::get_if<double*>(&b.target)) {
+    **d = r.optional_number(leaf, b.range, expected, **d);
+  } else if (auto* i = std::get_if<int*>(&b.target)) {
+    // Integer fields are bound with closed, finite ranges (closed(lo, hi)).
+    **i = r.optional_integer(leaf, static_cast<int>(b.range.lo), static_cast<int>(b.range.hi), **i);
+  } else if (auto* f = std::get_if<bool*>(&b.target)) {
+    **f = r.optional_boolean(leaf, **f);
+  } else if (auto* vec = std::get_if<VectorTarget>(&b.target)) {
+    r.optional_numbers(leaf, std::span<double>(vec->data, static_cast<std::size_t>(vec->size)), b.range, expected);
+  } else if (auto* layer = std::get_if<LowerLayer*>(&b.target)) {
+    std::vector<std::string> names;
+    std::string current;
+    for (const auto& [value, name] : kLowerLayerNames) {
+      names.emplace_back(name);
+      if (value == **layer) current = name;
+    }
+    const std::string chosen = r.optional_one_of(leaf, names, current);
+    for (const auto& [value, name] : kLowerLayerNames)
+      if (chosen == name) **layer = value;
+  }
+}
+
+/// Reads the keys of group `group` ("" = top level) from `r` into the table's fields: every
+/// key is an override (absent keeps the field's value), then the nested groups, then
+/// finish() rejects the rest.
+void read_group(yaml::MapReader& r, const std::string& group, const std::vector<Binding>& table) {
+  std::vector<std::string> subgroups;  // direct child groups, in table order
+  for (const Binding& b : table) {
+    if (!group.empty() && b.key.compare(0, group.size() + 1, group + ".") != 0) continue;
+    const std::string rest = group.empty() ? b.key : b.key.substr(group.size() + 1);
+    const std::size_t dot = rest.find('.');
+    if (dot == std::string::npos) {
+      assign(r, rest, b);
+    } else if (std::find(subgroups.begin(), subgroups.end(), rest.substr(0, dot)) == subgroups.end()) {
+      subgroups.push_back(rest.substr(0, dot));
     }
   }
-
-  void read(const YAML::Node& root) {
-    if (root.IsNull()) return;  // empty file: no overrides
-    if (!root.IsMap()) fail("", "expected a mapping of settings groups, got " + kind(root));
-    read_map(root, "");
+  for (const std::string& sub : subgroups) {
+    yaml::MapReader child = r.optional_map(sub);
+    read_group(child, join(group, sub), table);
   }
-
-  [[noreturn]] void fail(const std::string& key_path, const std::string& what) const {
-    throw std::runtime_error(source_ + ": " + (key_path.empty() ? std::string("<root>") : key_path) + ": " + what);
-  }
-
- private:
-  static std::string kind(const YAML::Node& n) {
-    if (n.IsNull()) return "nothing (null)";
-    if (n.IsSequence()) return "a list";
-    if (n.IsMap()) return "a mapping";
-    return "'" + n.Scalar() + "'";
-  }
-
-  /// Keys that may appear directly under group path (for the unknown-key message).
-  std::string children_of(const std::string& path) const {
-    std::set<std::string> names;
-    for (const Binding& b : table_) {
-      const std::string& k = b.key;
-      if (!path.empty() && k.compare(0, path.size() + 1, path + ".") != 0) continue;
-      const std::string rest = path.empty() ? k : k.substr(path.size() + 1);
-      names.insert(rest.substr(0, rest.find('.')));
-    }
-    std::string out;
-    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-    return out;
-  }
-
-  void read_map(const YAML::Node& map, const std::string& path) {
-    for (const auto& kv : map) {
-      if (!kv.first.IsScalar()) fail(path, "expected scalar keys, got " + kind(kv.first));
-      const std::string key = join(path, kv.first.Scalar());
-      if (!seen_.insert(key).second) fail(key, "duplicate key");
-      if (const auto it = by_key_.find(key); it != by_key_.end()) {
-        assign(table_[it->second], kv.second);
-      } else if (groups_.count(key)) {
-        if (kv.second.IsNull()) continue;  // "group:" with nothing under it
-        if (!kv.second.IsMap()) fail(key, "expected a mapping (settings group), got " + kind(kv.second));
-        read_map(kv.second, key);
-      } else {
-        fail(key, "unknown key (expected one of: " + children_of(path) + ")");
-      }
-    }
-  }
-
-  /// A scalar read as an int (integer) or a double, finite and inside r.
-  double number(const YAML::Node& n, const std::string& key, const Range& r, bool integer) const {
-    const std::string expected = "expected " + describe(r, integer ? "an integer" : "a finite number");
-    if (!n.IsScalar()) fail(key, expected + ", got " + kind(n));
-    if (n.Tag() == "!") fail(key, expected + ", got the quoted string '" + n.Scalar() + "'");
-    double v = 0.0;
-    try {
-      v = integer ? n.as<int>() : n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, expected + ", got " + kind(n));
-    }
-    if (!r.contains(v)) fail(key, expected + ", got " + n.Scalar());
-    return v;
-  }
-
-  void assign(const Binding& b, const YAML::Node& n) {
-    const std::string& key = b.key;
-    if (auto* d = std::get_if<double*>(&b.target)) {
-      **d = number(n, key, b.range, false);
-    } else if (auto* i = std::get_if<int*>(&b.target)) {
-      **i = static_cast<int>(number(n, key, b.range, true));
-    } else if (auto* f = std::get_if<bool*>(&b.target)) {
-      bool v = false;
-      if (!n.IsScalar() || n.Tag() == "!" || !YAML::convert<bool>::decode(n, v))
-        fail(key, "expected true or false, got " + kind(n));
-      **f = v;
-    } else if (auto* vec = std::get_if<VectorTarget>(&b.target)) {
-      const std::string expected =
-          "expected a list of " + std::to_string(vec->size) + " numbers (each " + describe(b.range, "a finite number") + ")";
-      if (!n.IsSequence()) fail(key, expected + ", got " + kind(n));
-      if (static_cast<int>(n.size()) != vec->size) fail(key, expected + ", got " + std::to_string(n.size()) + " elements");
-      for (int k = 0; k < vec->size; ++k)
-        vec->data[k] = number(n[k], key + "[" + std::to_string(k) + "]", b.range, false);
-    } else if (auto* layer = std::get_if<LowerLayer*>(&b.target)) {
-      std::string names;
-      for (const auto& [value, name] : kLowerLayerNames) {
-        if (n.IsScalar() && n.Scalar() == name) {
-          **layer = value;
-          return;
-        }
-        names += (names.empty() ? "" : " | ") + std::string(name);
-      }
-      fail(key, "expected one of " + names + ", got " + kind(n));
-    }
-  }
-
-  std::string source_;
-  std::vector<Binding> table_;
-  std::map<std::string, std::size_t> by_key_;
-  std::set<std::string> groups_;
-  std::set<std::string> seen_;
-};
+  r.finish();
+}
 
 /// Runs one of the settings' own validate() functions; std::invalid_argument -> error naming the file.
 template <class F>
@@ -474,6 +399,15 @@ void validate_all(const std::string& source, const ControllerSettings& s) {
                              number_text(s.mpc.dt_s));
 }
 
+/// The whole file: overrides on ControllerSettings{}, then the cross-field checks.
+ControllerSettings read_settings(const yaml::YamlFile& file) {
+  ControllerSettings s;
+  yaml::MapReader root = file.root();
+  read_group(root, "", bind(s));
+  validate_all(file.source(), s);
+  return s;
+}
+
 // ---------------------------------------------------------------------------
 // Output.
 
@@ -495,25 +429,11 @@ std::string value_text(const Binding& b) {
 }  // namespace
 
 ControllerSettings parse_controller_settings(const std::string& yaml_text, const std::string& source) {
-  ControllerSettings s;
-  Reader reader(source, s);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    reader.fail("", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-  reader.read(root);
-  validate_all(source, s);
-  return s;
+  return read_settings(yaml::YamlFile::parse(yaml_text, source));
 }
 
 ControllerSettings load_controller_settings(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open controller settings file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_controller_settings(text.str(), path);
+  return read_settings(yaml::YamlFile::load(path));
 }
 
 std::string dump_controller_settings(const ControllerSettings& settings) {

@@ -1,17 +1,30 @@
 #include "control/controller/servo_stage.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "control/controller/chamber_pressure_prediction.h"
 
 namespace strider::controller {
 
-ServoStage::ServoStage(const robot::RobotConfig& robot, const ControllerSettings& settings) : settings_(settings) {
+ServoStage::ServoStage(const robot::RobotConfig& robot, const ControllerSettings& settings, int command_delay_ticks)
+    : settings_(settings), command_delay_ticks_(command_delay_ticks) {
+  if (command_delay_ticks != 0 && command_delay_ticks != 1)
+    throw std::invalid_argument("ServoStage: command_delay_ticks must be 0 or 1, got " +
+                                std::to_string(command_delay_ticks));
+  actuators_.reserve(kNumJoints);
   servo_.reserve(kNumJoints);
-  for (int j = 0; j < kNumJoints; ++j) servo_.emplace_back(robot.actuators[j], robot.servo_law[j]);
+  for (int j = 0; j < kNumJoints; ++j) {
+    actuators_.push_back(robot.actuators[j]);
+    servo_.emplace_back(robot.actuators[j], robot.servo_law[j]);
+  }
 }
 
 void ServoStage::reset() {
   for (auto& s : servo_) s.reset();
   out_ = ActuatorCommand{};
+  have_prev_ = false;
 }
 
 const ActuatorCommand& ServoStage::update(const TorqueCommand& torque, const SensorFrame& s,
@@ -19,12 +32,25 @@ const ActuatorCommand& ServoStage::update(const TorqueCommand& torque, const Sen
   out_.t_s = s.t_s;
   for (int j = 0; j < kNumJoints; ++j) {
     const double tau = torque.valid ? torque.tau_Nm[j] : 0.0;
-    const hydraulics::ServoOutput o =
-        servo_[j].update({tau, s.q_rad[j], s.qd_rad_s[j], s.p_A_Pa[j], s.p_B_Pa[j]}, dt_s);
+    // With a one-period bus delay the new spool acts from the next sample on: close the loop on
+    // the state predicted there. Pressures: the spool of the previous tick (out_, in effect until
+    // then) over the period; velocity: the last difference once more; angle: the velocity.
+    hydraulics::ServoInput in{tau, s.q_rad[j], s.qd_rad_s[j], s.p_A_Pa[j], s.p_B_Pa[j]};
+    if (command_delay_ticks_ == 1) {
+      const ChamberPressures p =
+          predict_chamber_pressures(actuators_[j], in.p_A_Pa, in.p_B_Pa, out_.spool[j], in.q_rad, in.qd_rad_s, dt_s);
+      in.p_A_Pa = p.p_A_Pa;
+      in.p_B_Pa = p.p_B_Pa;
+      in.q_rad += in.qd_rad_s * dt_s;
+      if (have_prev_) in.qd_rad_s += s.qd_rad_s[j] - qd_prev_rad_s_[j];
+    }
+    const hydraulics::ServoOutput o = servo_[j].update(in, dt_s);
     out_.spool[j] = o.spool;
     out_.tau_des_Nm[j] = tau;
     if (o.status == hydraulics::ServoStatus::kSaturated) ++saturated_;
   }
+  qd_prev_rad_s_ = s.qd_rad_s;
+  have_prev_ = true;
   // Foot level in swing: foot pitch in W ~ base pitch + hip pitch + knee + ankle (sagittal chain).
   const AnkleMotorSettings& a = settings_.ankle;
   for (int f = 0; f < kNumFeet; ++f) {

@@ -13,12 +13,19 @@ namespace strider::controller {
 
 class ServoStage {
  public:
-  ServoStage(const robot::RobotConfig& robot, const ControllerSettings& settings);
+  /// `command_delay_ticks`: servo periods from this tick's sensor sample to its command acting
+  /// at the valves. 1 on the CAN cycle (docs/can-protocol.md: the nodes apply the leg command at
+  /// the next SYNC): the servo law then runs on the joint state predicted for the next sample,
+  /// when its command starts to act: chamber pressures integrated over the period with the
+  /// command in effect (chamber_pressure_prediction.h), joint velocity extrapolated with the
+  /// last two samples' difference, angle with the velocity. 0: the command acts at once (the
+  /// measured state). Throws std::invalid_argument for other values.
+  ServoStage(const robot::RobotConfig& robot, const ControllerSettings& settings, int command_delay_ticks = 1);
 
   /// Clear the servo integrators (activation). Real-time safe.
   void reset();
 
-  /// One servo period. `torque` is the latest THOC output. Real-time safe.
+  /// One servo period. `torque` is the latest THOC output delivered to this tick. Real-time safe.
   const ActuatorCommand& update(const TorqueCommand& torque, const SensorFrame& s, const EstimatedState& est,
                                 double dt_s);
 
@@ -27,7 +34,11 @@ class ServoStage {
 
  private:
   ControllerSettings settings_;
-  std::vector<hydraulics::HydraulicServoLaw> servo_;  // sized in the constructor
+  int command_delay_ticks_;
+  std::vector<robot::HydraulicActuatorParams> actuators_;  // sized in the constructor
+  JointVector qd_prev_rad_s_ = JointVector::Zero();        ///< last tick's measured velocity (prediction)
+  bool have_prev_ = false;
+  std::vector<hydraulics::HydraulicServoLaw> servo_;       // sized in the constructor
   ActuatorCommand out_;
   int saturated_ = 0;
 };

@@ -11,6 +11,7 @@
 #include "control/controller/cascade_controller.h"
 #include "control/robot/load_robot_config.h"
 #include "sim_plant/plant/plant_sim.h"
+#include "tools/scenario/can_round_trip.h"
 #include "tools/scenario/json_writer.h"
 
 namespace strider::scenario {
@@ -90,9 +91,14 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
     if (!sim.add_disturbance(pd)) throw std::runtime_error(sc.source + ": too many disturbances");
   }
 
-  controller::CascadeController ctrl(model, robot, cs);
+  controller::CascadeController ctrl(model, robot, cs, opt.cascade);
   controller::SensorFrame frame;
-  to_frame(sim.sensors(), frame);
+  // The sensors as the servo thread gets them: decoded from the nodes' TPDOs, or directly.
+  const auto read_sensors = [&] {
+    if (opt.bus.sensors_through_can) sensors_through_can(sim.sensors(), frame);
+    else to_frame(sim.sensors(), frame);
+  };
+  read_sensors();
   ctrl.reset(frame, sc.height_m);
 
   SilResult res;
@@ -103,6 +109,7 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
   const int log_every = std::max(1, static_cast<int>(std::lround(1.0 / (opt.log_rate_Hz * cs.servo_period_s))));
   samples.reserve(static_cast<std::size_t>(n_ticks / log_every + 2));
   res.log.reserve(samples.capacity());
+  // What the nodes apply: before the first leg command their fail-safe (spool centred, motors limp).
   plant::ActuatorCommands pc;
   double fall_t = -1.0;
   int last_progress = -1;
@@ -116,9 +123,9 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
     cmd.height_m = sc.height_m;
     cmd.mode = controller::Mode::kWalk;
 
-    to_frame(sim.sensors(), frame);
-    const bool mpc_tick = ctrl.ticks() % cs.mpc_divider == 0;
-    const bool thoc_tick = ctrl.ticks() % cs.thoc_divider == 0;
+    // Cycle k (docs/can-protocol.md): SYNC k, the nodes answer with the sensors at t_k.
+    read_sensors();
+    const long mpc_runs = ctrl.mpc_runs(), thoc_runs = ctrl.thoc_runs();
     // estimator: ground_truth (debugging only): the controller's base state from the plant.
     estimation::BaseState truth_base;
     const bool use_truth = sc.estimator == EstimatorKind::kGroundTruth;
@@ -133,12 +140,20 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
       truth_base.w_WB_W = truth_base.R_WB * g.w_WB_B_radps;
       truth_base.valid = true;
     }
+    // The servo thread's tick k; its leg command reaches the nodes before SYNC k + 1.
     const controller::ActuatorCommand& act = ctrl.tick(frame, cmd, use_truth ? &truth_base : nullptr);
-    if (mpc_tick) res.timing.mpc_solve_us.push_back(ctrl.plan().solve_time_us);
-    if (thoc_tick && cs.lower_layer == controller::LowerLayer::kThoc)
+    if (ctrl.mpc_runs() != mpc_runs) res.timing.mpc_solve_us.push_back(ctrl.plan().solve_time_us);
+    if (ctrl.thoc_runs() != thoc_runs && cs.lower_layer == controller::LowerLayer::kThoc)
       res.timing.thoc_solve_us.push_back(ctrl.torque().solve_time_us);
-    to_plant(act, pc);
+    const auto to_nodes = [&] {
+      if (opt.bus.commands_through_can) command_through_can(act, pc);
+      else to_plant(act, pc);
+    };
+    // Physics over [t_k, t_(k+1)]: the nodes apply a leg command at the SYNC after it arrived,
+    // so this period runs the command of tick k - 1 (held one period) unless the bus is off.
+    if (!opt.bus.command_at_next_sync) to_nodes();
     if (sim.step(pc) != plant::PlantStatus::kOk) break;
+    if (opt.bus.command_at_next_sync) to_nodes();
     if (opt.realtime)
       std::this_thread::sleep_until(wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                 std::chrono::duration<double>((k + 1) * cs.servo_period_s)));
@@ -203,7 +218,7 @@ void percentiles(JsonWriter& j, std::vector<double> v) {
 }  // namespace
 
 void write_report(const std::string& dir, const Scenario& sc, const SilResult& r, const std::string& mode,
-                  const std::string& clock) {
+                  const std::string& clock, const ReportExtras& extras) {
   const std::string path = dir + "/report.json";
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot write");
@@ -212,7 +227,8 @@ void write_report(const std::string& dir, const Scenario& sc, const SilResult& r
   j.begin_object();
   j.key("scenario").value(sc.name).key("mode").value(mode).key("clock").value(clock);
   j.key("controller").value(to_string(sc.controller)).key("actuator").value(to_string(sc.plant.actuator));
-  j.key("estimator").value(to_string(sc.estimator)).key("transport").value(mode == "sil" ? "none" : "can");
+  j.key("estimator").value(to_string(sc.estimator));
+  j.key("transport").value(extras.transport.empty() ? std::string("none") : extras.transport);
   j.key("duration_s").value(m.duration_s).key("completed").value(r.completed);
   j.key("fell").value(m.fell).key("fall_time_s").value(m.fall_time_s);
   j.key("vx_cmd_final_mps").value(m.vx_cmd_final_mps).key("vx_mean_last2s_mps").value(m.vx_mean_last2s_mps);
@@ -242,7 +258,9 @@ void write_report(const std::string& dir, const Scenario& sc, const SilResult& r
   percentiles(j, r.timing.mpc_solve_us);
   j.key("thoc_solve_us");
   percentiles(j, r.timing.thoc_solve_us);
+  if (!extras.timing_json.empty()) j.raw_members(extras.timing_json);
   j.end_object();
+  if (!extras.error.empty()) j.key("error").value(extras.error);
   j.key("wall_s").value(r.wall_s);
   j.end_object();
   if (!out) throw std::runtime_error(path + ": write failed");

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "control/controller/cascade_controller.h"
 #include "control/controller/controller_settings.h"
 #include "control/controller/stage_types.h"
 #include "sim_plant/plant/plant_types.h"
@@ -51,9 +52,23 @@ struct SilResult {
   bool completed = false;       ///< ran to duration_s (or stopped 0.5 s after a fall)
 };
 
+/// How SIL stands in for the CAN bus between the servo thread and the nodes (docs/can-protocol.md
+/// "Cycle", docs/controller.md "Latency chain"). The defaults model striderd on the robot.
+struct BusModel {
+  /// The nodes apply a leg command at the next SYNC: the command computed from the sensors of
+  /// tick k drives the plant over [t_(k+1), t_(k+2)]; false: over [t_k, t_(k+1)] (no bus).
+  bool command_at_next_sync = true;
+  /// Sensor readings through the TPDO1 codecs (quantisation, saturation): can_round_trip.h.
+  bool sensors_through_can = true;
+  /// Actuator commands through the leg command codec.
+  bool commands_through_can = true;
+};
+
 struct SilOptions {
   std::string robot_yaml;                      ///< config/robot/strider.yaml
   controller::ControllerSettings controller;   ///< lower_layer set from the scenario
+  controller::CascadeTiming cascade;           ///< rate-group hand-offs (default: striderd's)
+  BusModel bus;                                ///< sensor-to-valve path (default: the CAN cycle)
   bool realtime = false;                       ///< pace the loop to the wall clock (else lockstep, as fast as possible)
   double log_rate_Hz = 100.0;                  ///< log.csv row rate, 1..1000 Hz (servo rate at most)
   std::function<void(double t_s, double duration_s)> progress;  ///< called about once per simulated second
@@ -67,9 +82,16 @@ void to_plant(const controller::ActuatorCommand& a, plant::ActuatorCommands& c);
 /// Run the scenario. Throws std::runtime_error on configuration errors.
 SilResult run_sil(const Scenario& scenario, const SilOptions& options);
 
+/// What a HIL run adds to report.json: the buses and the daemon's thread timing.
+struct ReportExtras {
+  std::string transport;     ///< e.g. "virtual:hil-1-left_leg?...,..." ("none" in SIL)
+  std::string timing_json;   ///< JSON members merged into "timing" (the daemon's timing.json)
+  std::string error;         ///< why the run ended early ("" if it did not)
+};
+
 /// Write DIR/report.json, DIR/log.csv. Throws on IO errors naming the file.
 void write_report(const std::string& dir, const Scenario& scenario, const SilResult& result,
-                  const std::string& mode, const std::string& clock);
+                  const std::string& mode, const std::string& clock, const ReportExtras& extras = {});
 void write_log_csv(const std::string& path, const std::vector<LogRow>& log);
 
 }  // namespace strider::scenario

@@ -242,13 +242,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"non-finite", "foot_placement:\n  max_step_m: .inf\n", {"foot_placement.max_step_m", "> 0"}},
         BadCase{"NaN", "ankle:\n  max_torque_Nm: .nan\n", {"ankle.max_torque_Nm"}},
         BadCase{"fraction for an integer", "mpc_divider: 2.5\n", {"mpc_divider", "expected an integer", "'2.5'"}},
-        BadCase{"integer out of range", "mpc:\n  horizon_prediction: 21\n", {"mpc.horizon_prediction", "an integer in [1, 20]"}},
+        BadCase{"integer out of range", "mpc:\n  horizon_prediction: 21\n", {"mpc.horizon_prediction", "an integer in 1..20"}},
         BadCase{"number for a bool", "mpc:\n  r_about_weight_share: 3\n", {"mpc.r_about_weight_share", "true or false"}},
         BadCase{"bad lower layer", "lower_layer: wbc\n", {"lower_layer", "mpc_thoc | lmpc", "'wbc'"}},
         BadCase{"scalar for a group", "mpc: 3\n", {"mpc: expected a mapping"}},
         BadCase{"list at the root", "- 1\n- 2\n", {"<root>", "expected a mapping"}},
         BadCase{"duplicate key", "thoc:\n  kp_height: 1\n  kp_height: 2\n", {"thoc.kp_height: duplicate key"}},
-        BadCase{"YAML syntax", "mpc:\n  mu: [0.6\n", {"<root>", "YAML syntax error"}},
+        BadCase{"YAML syntax", "mpc:\n  mu: [0.6\n", {"cannot parse", "line 3, column 1"}},
         // Cross-field rules come from the structs' own validate() functions.
         BadCase{"mpc::validate", "mpc:\n  horizon_prediction: 2\n  horizon_control: 3\n",
                 {"mpc: MpcSettings.horizon_control", "1..horizon_prediction"}},
@@ -278,7 +278,7 @@ TEST(ControllerSettingsYaml, LoadErrorsNameThePath) {
     load_controller_settings(missing);
     FAIL() << "missing file accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(missing + ": cannot open", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(missing + ": cannot read", 0), 0u) << e.what();
   }
   const std::string bad = write_temp("bad_controller_settings.yaml", "thoc:\n  kp_heigth: 1\n");
   try {
