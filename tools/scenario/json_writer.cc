@@ -17,6 +17,12 @@ void JsonWriter::separator() {
   }
 }
 
+JsonWriter& JsonWriter::raw_members(const std::string& members) {
+  separator();
+  out_ << members;
+  return *this;
+}
+
 JsonWriter& JsonWriter::begin_object() { separator(); out_ << '{'; first_.push_back(true); return *this; }
 JsonWriter& JsonWriter::begin_array() { separator(); out_ << '['; first_.push_back(true); return *this; }
 JsonWriter& JsonWriter::end_object() {

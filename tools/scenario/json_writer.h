@@ -22,6 +22,8 @@ class JsonWriter {
   JsonWriter& value(const char* v) { return value(std::string(v)); }
   JsonWriter& value(const std::optional<double>& v);
   JsonWriter& null();
+  /// Inside an object: append already-formatted members (`"a": 1, "b": {...}`) verbatim.
+  JsonWriter& raw_members(const std::string& members);
 
  private:
   void separator();

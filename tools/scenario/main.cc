@@ -1,6 +1,6 @@
 // strider-scenario: run a closed-loop scenario and write its report.
-//   strider-scenario run SCENARIO.yaml --out DIR [--mode sil] [--clock lockstep|realtime]
-//                    [--robot config/robot/strider.yaml] [--no-plots]
+//   strider-scenario run SCENARIO.yaml --out DIR [--mode hil|sil] [--clock lockstep|realtime]
+//                    [--robot config/robot/strider.yaml] [--daemon-config config/striderd.yaml] [--no-plots]
 #include <sys/stat.h>
 
 #include <cstdio>
@@ -10,6 +10,7 @@
 #include <string>
 
 #include "control/controller/load_controller_settings.h"
+#include "tools/scenario/hil_run.h"
 #include "tools/scenario/scenario.h"
 #include "tools/scenario/sil_run.h"
 
@@ -18,16 +19,19 @@ namespace {
 void usage(std::FILE* f) {
   std::fprintf(f,
                "usage: strider-scenario run SCENARIO.yaml --out DIR [options]\n"
-               "  --mode sil|hil        sil: plant and controller in one process (default);\n"
-               "                        hil: plant and striderd on a CAN bus (needs striderd)\n"
+               "  --mode hil|sil        hil: strider-plant and striderd as processes on a CAN bus, the\n"
+               "                        command profile over DDS strider/command (default);\n"
+               "                        sil: plant and controller in one process\n"
                "  --clock lockstep|realtime  lockstep: as fast as possible, deterministic (default)\n"
                "  --robot FILE          robot YAML (default: config/robot/strider.yaml under the source tree)\n"
                "  --controller FILE     controller settings YAML (default: config/controller/default.yaml)\n"
+               "  --daemon-config FILE  hil: striderd configuration (default: config/striderd.yaml)\n"
+               "  --bus URI             hil: base CAN URI (default: a fresh virtual bus; socketcan for vcan0..2)\n"
                "  --log-rate HZ         log.csv rows per second, 1..1000 (default 100)\n"
                "  --no-plots            skip the PNG plots\n"
                "Writes DIR/report.json (metrics from the plant's ground truth), DIR/log.csv and plots.\n"
                "Exit status: 0 when the run completed and the report was written, whatever the robot did;\n"
-               "2 on bad input.\n");
+               "2 on bad input; 3 when a HIL child died or hung (the report is written, with \"error\").\n");
 }
 
 }  // namespace
@@ -43,7 +47,8 @@ int main(int argc, char** argv) {
     usage(stderr);
     return 2;
   }
-  std::string scenario_path, out_dir, mode = "sil", clock = "lockstep";
+  std::string scenario_path, out_dir, mode = "hil", clock = "lockstep", bus_uri;
+  std::string daemon_config = std::string(STRIDER_SOURCE_DIR) + "/config/striderd.yaml";
   std::string robot = std::string(STRIDER_SOURCE_DIR) + "/config/robot/strider.yaml";
   std::string controller = std::string(STRIDER_SOURCE_DIR) + "/config/controller/default.yaml";
   bool plots = true;
@@ -62,6 +67,8 @@ int main(int argc, char** argv) {
     else if (a == "--clock") clock = value("--clock");
     else if (a == "--robot") robot = value("--robot");
     else if (a == "--controller") controller = value("--controller");
+    else if (a == "--daemon-config") daemon_config = value("--daemon-config");
+    else if (a == "--bus") bus_uri = value("--bus");
     else if (a == "--no-plots") plots = false;
     else if (a == "--log-rate") {
       const std::string v = value("--log-rate");
@@ -85,9 +92,8 @@ int main(int argc, char** argv) {
     usage(stderr);
     return 2;
   }
-  if (mode != "sil") {
-    std::fprintf(stderr, "strider-scenario: --mode %s: only 'sil' is available in this build (hil needs striderd)\n",
-                 mode.c_str());
+  if (mode != "sil" && mode != "hil") {
+    std::fprintf(stderr, "strider-scenario: --mode must be hil or sil, got '%s'\n", mode.c_str());
     return 2;
   }
   if (clock != "lockstep" && clock != "realtime") {
@@ -123,9 +129,27 @@ int main(int argc, char** argv) {
     std::fflush(stderr);
   };
   SilResult res;
+  std::string hil_error;
   try {
-    res = run_sil(sc, opt);
-    write_report(out_dir, sc, res, mode, clock);
+    if (mode == "sil") {
+      res = run_sil(sc, opt);
+      write_report(out_dir, sc, res, mode, clock);
+    } else {
+      HilOptions h;
+      h.robot_yaml = robot;
+      h.daemon_config = daemon_config;
+      h.controller_yaml = controller;
+      h.bin_dir = std::filesystem::canonical("/proc/self/exe").parent_path().string();
+      h.out_dir = out_dir;
+      h.realtime = opt.realtime;
+      h.bus_uri = bus_uri;
+      h.progress = opt.progress;
+      const HilResult hr = run_hil(sc, h);
+      res = hr.run;
+      write_report(out_dir, sc, res, mode, clock, ReportExtras{hr.transport, hr.daemon_timing_json, hr.error});
+      hil_error = hr.error;
+      if (!hr.error.empty()) std::fprintf(stderr, "\nstrider-scenario: HIL run ended early: %s\n", hr.error.c_str());
+    }
     write_log_csv(out_dir + "/log.csv", res.log);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nstrider-scenario: %s\n", e.what());
@@ -143,5 +167,5 @@ int main(int argc, char** argv) {
     if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "strider-scenario: warning: plotting failed (%s)\n", cmd.c_str());
   }
   std::printf("%s/report.json\n", out_dir.c_str());
-  return 0;
+  return hil_error.empty() ? 0 : 3;
 }

@@ -219,7 +219,7 @@ def run_candidate(args, idx, p, scenarios):
     for path, duration, kind in scenarios:
         run_dir = os.path.join(args.out, "runs", f"{idx}_{os.path.basename(path)[:-5]}")
         subprocess.run([os.path.join(args.build, "bin", "strider-scenario"), "run", path, "--out", run_dir,
-                        "--no-plots", "--controller", cfg, "--robot", robot], capture_output=True, check=False)
+                        "--mode", "sil", "--no-plots", "--controller", cfg, "--robot", robot], capture_output=True, check=False)
         try:
             r = json.load(open(os.path.join(run_dir, "report.json")))
         except (OSError, ValueError):
