@@ -144,8 +144,9 @@ const SupervisorOutput& Supervisor::update(double t_s, const HealthReport& h, co
       }
       break;
     case SupervisorState::kDamp:
-      if (!faulted && cmd && (cmd->mode == controller::Mode::kStand || cmd->mode == controller::Mode::kWalk) &&
-          h.feedback_complete) {
+      // Only an explicit stand leaves damping: a remote (or a test runner) that keeps sending
+      // walk commands must not restart a robot that a fault has just damped.
+      if (!faulted && cmd && cmd->mode == controller::Mode::kStand && h.feedback_complete) {
         out_.reset_controller = true;
         enter(SupervisorState::kStandUp, t_s);
       }

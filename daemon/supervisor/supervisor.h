@@ -5,7 +5,7 @@
 //   init -> wait_nodes -> stand_up -> stand <-> walk     (stand = stepping in place at zero velocity)
 //   any controlled state --fault or operator damp--> damp;  any state --operator estop--> estop
 //   (damp and estop both send the damping law to the valves; estop latches)
-//   damp --operator stand/walk, no fault active--> stand_up;  estop --operator damp--> damp
+//   damp --operator stand (not walk), no fault active--> stand_up;  estop --operator damp--> damp
 //
 // Faults are conditions reported each tick in a HealthReport; the supervisor raises a
 // FaultEvent on each rising edge and clears it on the falling edge. Any active fault takes

@@ -1,6 +1,7 @@
 // strider-plant: simulates the robot (PlantSim) and speaks its CAN protocol
 // (DeviceEmulator) on the buses of config/can/can_map.yaml.
 #include <sched.h>
+#include <sys/mman.h>
 
 #include <cerrno>
 #include <csignal>
@@ -137,6 +138,9 @@ int run(const Args& a) {
     if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0)
       std::fprintf(stderr, "strider-plant: warning: SCHED_FIFO %d not permitted (%s): normal scheduling, replies may be late\n",
                    priority, std::strerror(errno));
+    // No page faults in the reply path either (the truth log's buffer, MuJoCo's arena).
+    if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+      std::fprintf(stderr, "strider-plant: warning: mlockall not permitted (%s)\n", std::strerror(errno));
   }
   std::vector<std::unique_ptr<can::CanBus>> owned;
   std::vector<can::CanBus*> buses;

@@ -150,6 +150,19 @@ TEST_F(SupervisorTest, EveryFaultDampsInTheSameTick) {
   }
 }
 
+TEST_F(SupervisorTest, WalkCommandsDoNotLeaveDampOnlyStandDoes) {
+  to_stand();
+  OperatorCommand d = cmd(Mode::kDamp);
+  tick(ok(), &d);
+  ASSERT_EQ(sup.state(), SupervisorState::kDamp);
+  OperatorCommand w = cmd(Mode::kWalk, 1.0);
+  for (int i = 0; i < 10; ++i) tick(ok(), &w);
+  EXPECT_EQ(sup.state(), SupervisorState::kDamp);
+  OperatorCommand st = cmd(Mode::kStand);
+  EXPECT_TRUE(tick(ok(), &st).reset_controller);
+  EXPECT_EQ(sup.state(), SupervisorState::kStandUp);
+}
+
 TEST_F(SupervisorTest, DampWhileFaultActiveRefusesToStand) {
   to_stand();
   HealthReport bad = ok();
