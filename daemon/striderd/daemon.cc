@@ -86,7 +86,7 @@ Daemon::Daemon(const DaemonConfig& config, const DaemonOptions& options)
   RateLoopTiming rt{config_.servo_period_s, config_.thoc_divider, config_.mpc_divider, lockstep,
                     4.0 * config_.lockstep_reply_timeout_s};
   thoc_ = std::make_unique<ThocLoop>(model_, cs_, rt,
-                                     ThocLoop::Links{thoc_job_, mpc_result_, thoc_result_, thoc_telemetry_, thoc_release_,
+                                     ThocLoop::Links{thoc_job_, mpc_result_, thoc_result_, thoc_release_,
                                                      thoc_done_, mpc_done_, thoc_stats_, plan_age_us_, stop_});
   mpc_ = std::make_unique<MpcLoop>(model_, cs_, rt,
                                    MpcLoop::Links{mpc_job_, mpc_result_, mpc_release_, mpc_done_, mpc_stats_, stop_});

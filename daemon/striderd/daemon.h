@@ -97,7 +97,7 @@ class Daemon {
   TripleBuffer<ThocJob> thoc_job_;
   TripleBuffer<MpcJob> mpc_job_;
   TripleBuffer<MpcResult> mpc_result_;
-  TripleBuffer<ThocResult> thoc_result_, thoc_telemetry_;
+  TripleBuffer<ThocResult> thoc_result_;
   TripleBuffer<ServoSnapshot> snapshot_;
   ReleaseSignal thoc_release_, mpc_release_;
   CompletionCounter thoc_done_, mpc_done_;

@@ -5,7 +5,7 @@
 //   servo -> MPC   MpcJob      estimate, command and THOC's gait state at the release tick
 //   MPC   -> THOC  MpcResult   the plan, stamped with the tick it was released at
 //   THOC  -> servo ThocResult  torques and THOC's gait state (stance trust for the estimator)
-//   servo / THOC / MPC -> telemetry  ServoSnapshot, ThocResult, MpcResult copies
+//   servo -> telemetry ServoSnapshot (the servo's tick: sensors, estimate, command sent)
 #include <array>
 #include <cstdint>
 

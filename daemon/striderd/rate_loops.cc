@@ -24,6 +24,26 @@ bool next_release(Links& l, std::int64_t& last_tick, int divider, std::int64_t& 
   return true;
 }
 
+// A released thread's loop: wait for a release, take that release's job, run `step` on it
+// (given the wake-up time), record the compute time and overruns, report the tick done.
+template <class Links, class Step>
+void run_released(Links& l, int divider, double period_s, Step step) {
+  l.stats.tid.store(current_tid(), std::memory_order_relaxed);
+  std::int64_t last = -1;
+  std::int64_t woke = 0;
+  while (next_release(l, last, divider, woke)) {
+    l.job.update();
+    const auto& job = l.job.front();
+    if (job.tick < 0) continue;
+    step(job, woke);
+    const double us = 1e-3 * static_cast<double>(monotonic_ns() - woke);
+    l.stats.compute_us.record(us);
+    l.stats.cycles.fetch_add(1, std::memory_order_relaxed);
+    if (us > 1e6 * period_s * divider) l.stats.overruns.fetch_add(1, std::memory_order_relaxed);
+    l.done.done(job.tick);
+  }
+}
+
 }  // namespace
 
 ThocLoop::ThocLoop(const model::Model& model, const controller::ControllerSettings& cs, const RateLoopTiming& timing,
@@ -31,20 +51,7 @@ ThocLoop::ThocLoop(const model::Model& model, const controller::ControllerSettin
     : wbc_(model, cs), timing_(timing), links_(links) {}
 
 void ThocLoop::run() {
-  links_.stats.tid.store(current_tid(), std::memory_order_relaxed);
-  std::int64_t last = -1;
-  std::int64_t woke = 0;
-  while (next_release(links_, last, timing_.thoc_divider, woke)) {
-    links_.job.update();
-    const ThocJob& job = links_.job.front();
-    if (job.tick < 0) continue;
-    step(job);
-    const double us = 1e-3 * static_cast<double>(monotonic_ns() - woke);
-    links_.stats.compute_us.record(us);
-    links_.stats.cycles.fetch_add(1, std::memory_order_relaxed);
-    if (us > 1e6 * timing_.period_s * timing_.thoc_divider) links_.stats.overruns.fetch_add(1, std::memory_order_relaxed);
-    links_.done.done(job.tick);
-  }
+  run_released(links_, timing_.thoc_divider, timing_.period_s, [this](const ThocJob& job, std::int64_t) { step(job); });
 }
 
 void ThocLoop::step(const ThocJob& job) {
@@ -88,9 +95,7 @@ void ThocLoop::step(const ThocJob& job) {
   for (int i = 0; i < 8; ++i) r.f_mpc[i] = plan.f_mpc[i];
   for (int f = 0; f < 2; ++f)
     for (int i = 0; i < 3; ++i) r.foothold_W[3 * f + i] = plan.foothold_W[f][i];
-  links_.telemetry.back() = r;
   links_.result.publish();
-  links_.telemetry.publish();
   links_.plan_age_us.record(1e3 * r.plan_age_ms);
 }
 
@@ -99,25 +104,14 @@ MpcLoop::MpcLoop(const model::Model& model, const controller::ControllerSettings
     : planner_(model, cs), timing_(timing), links_(links) {}
 
 void MpcLoop::run() {
-  links_.stats.tid.store(current_tid(), std::memory_order_relaxed);
-  std::int64_t last = -1;
-  std::int64_t woke = 0;
-  while (next_release(links_, last, timing_.mpc_divider, woke)) {
-    links_.job.update();
-    const MpcJob& job = links_.job.front();
-    if (job.tick < 0) continue;
+  run_released(links_, timing_.mpc_divider, timing_.period_s, [this](const MpcJob& job, std::int64_t woke) {
     if (job.reset) planner_.reset(job.est);
     MpcResult& r = links_.result.back();
     r.tick = job.tick;
     r.plan = planner_.update(job.est, job.gait, job.cmd);
-    const double us = 1e-3 * static_cast<double>(monotonic_ns() - woke);
-    r.compute_us = us;
+    r.compute_us = 1e-3 * static_cast<double>(monotonic_ns() - woke);
     links_.result.publish();
-    links_.stats.compute_us.record(us);
-    links_.stats.cycles.fetch_add(1, std::memory_order_relaxed);
-    if (us > 1e6 * timing_.period_s * timing_.mpc_divider) links_.stats.overruns.fetch_add(1, std::memory_order_relaxed);
-    links_.done.done(job.tick);
-  }
+  });
 }
 
 }  // namespace strider::daemon

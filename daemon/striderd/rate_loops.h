@@ -32,7 +32,6 @@ class ThocLoop {
     TripleBuffer<ThocJob>& job;
     TripleBuffer<MpcResult>& plan;
     TripleBuffer<ThocResult>& result;
-    TripleBuffer<ThocResult>& telemetry;
     ReleaseSignal& release;
     CompletionCounter& done;
     CompletionCounter& mpc_done;
