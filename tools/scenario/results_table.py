@@ -52,7 +52,7 @@ def main():
             for seed in seeds:
                 path = scenario_with_seed(f"config/scenarios/{name}.yaml", seed, os.path.join(args.out, "scenarios"), ctrl)
                 run_dir = os.path.join(args.out, f"{name}_{ctrl}_s{seed}")
-                cmd = [os.path.join(args.build, "bin", "strider-scenario"), "run", path, "--out", run_dir]
+                cmd = [os.path.join(args.build, "bin", "strider-scenario"), "run", path, "--mode", "sil", "--out", run_dir]
                 if seed != seeds[0]:
                     cmd.append("--no-plots")
                 if args.controller_settings:
