@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "control/model/configuration.h"
 #include "daemon/config/daemon_config.h"
 #include "daemon/telemetry/dds_domain.h"
 #include "daemon/telemetry/topics.h"
@@ -65,11 +66,6 @@ Csv read_csv(const std::string& path) {
     c.rows.push_back(std::move(r));
   }
   return c;
-}
-
-Eigen::Vector3d rpy_of(const Eigen::Quaterniond& q) {
-  const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
 }
 
 // The plant's part of the scenario (plant overrides, disturbances) as a file for --scenario.
@@ -141,7 +137,7 @@ std::vector<TruthSample> read_truth_csv(const std::string& path, std::vector<Log
     TruthSample s;
     s.t_s = r[t];
     s.p_WB = {r[px], r[px + 1], r[px + 2]};
-    s.rpy_rad = rpy_of(Eigen::Quaterniond(r[qw], r[qw + 1], r[qw + 2], r[qw + 3]));
+    s.rpy_rad = model::euler_zyx(Eigen::Quaterniond(r[qw], r[qw + 1], r[qw + 2], r[qw + 3]).normalized().toRotationMatrix());
     s.v_WB_W = {r[vx], r[vx + 1], r[vx + 2]};
     out.push_back(s);
     if (rows) {

@@ -9,20 +9,13 @@
 #include <thread>
 
 #include "control/controller/cascade_controller.h"
+#include "control/model/configuration.h"
 #include "control/robot/load_robot_config.h"
 #include "sim_plant/plant/plant_sim.h"
 #include "tools/scenario/can_round_trip.h"
 #include "tools/scenario/json_writer.h"
 
 namespace strider::scenario {
-namespace {
-
-Eigen::Vector3d rpy_of(const Eigen::Quaterniond& q) {
-  const Eigen::Matrix3d R = q.toRotationMatrix();
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
-}
-
-}  // namespace
 
 // The robot's sensors as the controller's sensor frame (the drivers do this on the robot).
 void to_frame(const plant::SensorReadings& r, controller::SensorFrame& s) {
@@ -54,7 +47,7 @@ TruthSample truth_sample(const plant::GroundTruth& g) {
   TruthSample t;
   t.t_s = g.t_s;
   t.p_WB = g.p_WB_m;
-  t.rpy_rad = rpy_of(g.quat_WB);
+  t.rpy_rad = model::euler_zyx(g.quat_WB.toRotationMatrix());
   t.v_WB_W = g.v_WB_W_mps;
   return t;
 }
@@ -135,7 +128,7 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
       truth_base.v_WB_W = g.v_WB_W_mps;
       truth_base.quat_WB = g.quat_WB;
       truth_base.R_WB = g.quat_WB.toRotationMatrix();
-      truth_base.rpy_rad = rpy_of(g.quat_WB);
+      truth_base.rpy_rad = model::euler_zyx(g.quat_WB.toRotationMatrix());
       truth_base.w_WB_B = g.w_WB_B_radps;
       truth_base.w_WB_W = truth_base.R_WB * g.w_WB_B_radps;
       truth_base.valid = true;
