@@ -9,7 +9,7 @@ if(TARGET striderd AND TARGET strider-plant)
   add_library(strider_hil_test_util STATIC hil_test_util.cc)
   target_link_libraries(strider_hil_test_util PUBLIC strider_hil GTest::gtest strider_test_support PRIVATE strider_warnings)
   strider_add_test(NAME test_hil SOURCES test_hil.cc
-    LIBS strider_hil strider_hil_test_util LABELS hil closed_loop TIMEOUT 1200)
+    LIBS strider_hil strider_hil_test_util strider_supervisor LABELS hil closed_loop TIMEOUT 1200)
   add_dependencies(test_hil striderd strider-plant)
   # The real-time run on its own, not beside other tests: its deadlines are wall-clock ones.
   set_property(TEST test_hil APPEND PROPERTY ENVIRONMENT "GTEST_FILTER=-*Realtime*")
