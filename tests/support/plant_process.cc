@@ -30,7 +30,21 @@ PlantProcess::PlantProcess(const std::string& bus, const std::vector<std::string
 
 PlantProcess& PlantProcess::operator=(PlantProcess&& o) noexcept {
   std::swap(pid_, o.pid_);
+  std::swap(exit_status_, o.exit_status_);
   return *this;
+}
+
+namespace {
+int decode_status(int st) { return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st); }
+}  // namespace
+
+bool PlantProcess::running() {
+  if (pid_ <= 0) return false;
+  int st = 0;
+  if (::waitpid(pid_, &st, WNOHANG) != pid_) return true;
+  pid_ = -1;
+  exit_status_ = decode_status(st);
+  return false;
 }
 
 int PlantProcess::stop() {
@@ -39,7 +53,8 @@ int PlantProcess::stop() {
   int st = 0;
   ::waitpid(pid_, &st, 0);
   pid_ = -1;
-  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  exit_status_ = decode_status(st);
+  return exit_status_;
 }
 
 PlantProcess::~PlantProcess() { stop(); }

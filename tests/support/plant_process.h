@@ -20,11 +20,16 @@ class PlantProcess {
   PlantProcess& operator=(PlantProcess&& o) noexcept;
 
   pid_t pid() const { return pid_; }
+  /// True while the child runs; once it has exited, false, and exit_status() says how.
+  bool running();
+  /// The exit status (or 128 + signal) of a child that has exited, -1 otherwise.
+  int exit_status() const { return exit_status_; }
   /// SIGTERM and wait; the exit status (or 128 + signal), -1 if not started.
   int stop();
 
  private:
   pid_t pid_ = -1;
+  int exit_status_ = -1;
 };
 
 }  // namespace strider::test

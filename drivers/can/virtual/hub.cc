@@ -10,6 +10,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <memory>
@@ -299,6 +300,9 @@ void Hub::run(int listen_fd) {
   prctl(PR_SET_NAME, "strider-vcan");
   real_minus_mono_ = real_ns() - mono_ns();
   int64_t idle_since = mono_ns();
+  // A fresh hub waits at least 5 s for its first node: the opener that started it may not be
+  // scheduled again for a while on a loaded host, and must find the hub still there.
+  int64_t linger_ns = std::max<int64_t>(static_cast<int64_t>(s_.linger_ms) * 1000000LL, 5000000000LL);
   pollfd pfds[kMaxNodes + 1];
   int map[kMaxNodes + 1];
   for (;;) {
@@ -320,9 +324,13 @@ void Hub::run(int listen_fd) {
       pfds[nfds] = {nodes_[i].fd, POLLIN, 0};
       map[nfds++] = i;
     }
-    if (connected > 0) idle_since = now;
-    else if (now - idle_since > static_cast<int64_t>(s_.linger_ms) * 1000000LL && !in_flight_ && d_count_ == 0) _exit(0);
-    if (connected == 0 && wake < 0) wake = idle_since + static_cast<int64_t>(s_.linger_ms) * 1000000LL + 1000000;
+    if (connected > 0) {
+      idle_since = now;
+      linger_ns = static_cast<int64_t>(s_.linger_ms) * 1000000LL;
+    } else if (now - idle_since > linger_ns && !in_flight_ && d_count_ == 0) {
+      _exit(0);
+    }
+    if (connected == 0 && wake < 0) wake = idle_since + linger_ns + 1000000;
     timespec ts;
     timespec* tsp = nullptr;
     if (wake >= 0) {

@@ -16,6 +16,9 @@
 namespace strider::can {
 namespace {
 
+constexpr int64_t kOpenBudgetNs = 10000000000LL;    // opening the bus: 10 s
+constexpr int64_t kReconnectBudgetNs = 5000000LL;   // reconnecting from a running loop: 5 ms
+
 int64_t mono_ns() {
   timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -49,7 +52,11 @@ VirtualCanBus::VirtualCanBus(const CanUri& uri) : uri_(uri), name_(uri.name) {
   own_ = uri_.flag("own", false);
   silent_ = uri_.flag("silent", false);
   filters_[0] = CanFilter{0, 0, false};
-  if (!connect_or_spawn()) throw std::runtime_error("CAN bus URI '" + uri_.text + "': cannot reach or start the virtual bus hub");
+  if (!connect_or_spawn(kOpenBudgetNs)) {
+    std::string why = connect_step_;
+    if (connect_errno_ != 0) why += std::string(": ") + std::strerror(connect_errno_);
+    throw std::runtime_error("CAN bus URI '" + uri_.text + "': cannot reach or start the virtual bus hub within 10 s (" + why + ")");
+  }
   // Bus-wide options named in the URI are pushed to the (possibly already running) hub.
   wire::BusSettings bs;
   if (uri_.has("bitrate")) bs.bitrate = hs.bitrate;
@@ -68,43 +75,57 @@ VirtualCanBus::~VirtualCanBus() {
   if (sock_ >= 0) ::close(sock_);
 }
 
-bool VirtualCanBus::connect_or_spawn() {
+// Connects to the bus's hub, starting one if none listens. Every step is retried until a
+// 10 s deadline, because on a loaded host each can fail transiently: two openers race to start
+// the hub (one bind wins, the other hub exits), a freshly started hub that nobody reached within
+// its linger time exits again, and a hub that is not scheduled may answer the hello late. The
+// reason of the last failure is kept for the caller's error message.
+bool VirtualCanBus::connect_or_spawn(int64_t budget_ns) {
   sockaddr_un addr;
   const std::size_t len = wire::socket_address(name_, &addr);
-  const int64_t deadline = mono_ns() + 3000000000LL;
-  bool spawned = false;
+  const int64_t deadline = mono_ns() + budget_ns;
+  int64_t next_spawn = 0;  // a hub is (re)started when none answered for 250 ms
+  set_connect_error("no attempt within the time budget", 0);
   while (mono_ns() < deadline) {
     const int s = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
-    if (s < 0) return false;
+    if (s < 0) {
+      set_connect_error("socket(AF_UNIX)", errno);
+      return false;
+    }
     if (::connect(s, reinterpret_cast<const sockaddr*>(&addr), static_cast<socklen_t>(len)) == 0) {
-      sock_ = s;
       wire::Msg hello;
       hello.type = wire::Type::kHello;
       hello.pid = static_cast<int32_t>(::getpid());
       hello.flags = own_ ? wire::kFlagOwn : 0;
-      if (::send(sock_, &hello, sizeof(hello), MSG_NOSIGNAL) != static_cast<ssize_t>(sizeof(hello))) {
-        ::close(sock_);
-        sock_ = -1;
+      if (::send(s, &hello, sizeof(hello), MSG_NOSIGNAL) == static_cast<ssize_t>(sizeof(hello))) {
+        // The welcome carries the hub pid; frames cannot precede it (hub answers hello first).
+        wire::Msg w;
+        pollfd p{s, POLLIN, 0};
+        const int64_t left_ms = (deadline - mono_ns()) / 1000000;
+        if (::poll(&p, 1, static_cast<int>(left_ms > 0 ? left_ms : 0)) == 1 &&
+            ::recv(s, &w, sizeof(w), 0) == static_cast<ssize_t>(sizeof(w)) && w.type == wire::Type::kWelcome) {
+          sock_ = s;
+          hub_pid_ = w.pid;
+          connected_ = true;
+          bus_off_ = false;
+          return true;
+        }
+        set_connect_error("the hub accepted the connection but sent no welcome", 0);
+      } else {
+        set_connect_error("hello to the hub", errno);
+      }
+      ::close(s);  // e.g. the hub was exiting on its linger timeout: start another
+    } else {
+      set_connect_error("connect to the hub", errno);
+      ::close(s);
+    }
+    const int64_t now = mono_ns();
+    if (now >= next_spawn) {
+      if (!spawn_hub(hub_settings(uri_))) {
+        set_connect_error("starting the hub (fork)", errno);
         return false;
       }
-      // The welcome carries the hub pid; frames cannot precede it (hub answers hello first).
-      wire::Msg w;
-      pollfd p{sock_, POLLIN, 0};
-      if (::poll(&p, 1, 2000) == 1 && ::recv(sock_, &w, sizeof(w), 0) == static_cast<ssize_t>(sizeof(w)) &&
-          w.type == wire::Type::kWelcome) {
-        hub_pid_ = w.pid;
-        connected_ = true;
-        bus_off_ = false;
-        return true;
-      }
-      ::close(sock_);
-      sock_ = -1;
-      return false;
-    }
-    ::close(s);
-    if (!spawned) {
-      spawned = spawn_hub(hub_settings(uri_));
-      if (!spawned) return false;
+      next_spawn = now + 250000000LL;
     }
     ::usleep(1000);
   }
@@ -121,12 +142,13 @@ void VirtualCanBus::on_disconnect() {
   hub_tx_dropped_ = hub_rx_dropped_ = 0;
 }
 
-// Recovery after the hub died: at most every 100 ms, reconnect (starting a new hub).
+// Recovery after the hub died: at most every 100 ms, one short reconnect attempt (starting a
+// new hub); the caller's real-time loop is held for at most kReconnectBudgetNs.
 bool VirtualCanBus::try_reconnect() {
   const int64_t now = mono_ns();
   if (now - last_reconnect_ns_ < 100000000LL) return false;
   last_reconnect_ns_ = now;
-  return connect_or_spawn();
+  return connect_or_spawn(kReconnectBudgetNs);
 }
 
 CanStatus VirtualCanBus::send_msg(const wire::Msg& m) {

@@ -48,7 +48,13 @@ class VirtualCanBus final : public CanBus {
   pid_t hub_pid() const { return hub_pid_; }
 
  private:
-  bool connect_or_spawn();
+  // Connects to (or starts) the hub, retrying for up to budget_ns; on failure the failed step
+  // and its errno are in connect_step_ / connect_errno_ (no allocation: called from IO paths).
+  bool connect_or_spawn(int64_t budget_ns);
+  void set_connect_error(const char* step, int err) {
+    connect_step_ = step;
+    connect_errno_ = err;
+  }
   bool try_reconnect();
   CanStatus send_msg(const wire::Msg& m);
   CanStatus wait_ack(int64_t timeout_ns);
@@ -74,6 +80,8 @@ class VirtualCanBus final : public CanBus {
   bool bus_off_ = false;
   bool connected_ = false;
   int64_t last_reconnect_ns_ = 0;
+  const char* connect_step_ = "";
+  int connect_errno_ = 0;
   CanCounters counters_{};
   uint64_t local_no_buffer_ = 0;
   uint64_t hub_tx_dropped_ = 0, hub_rx_dropped_ = 0;

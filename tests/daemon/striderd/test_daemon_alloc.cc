@@ -20,14 +20,20 @@
 namespace strider::daemon {
 namespace {
 
-// Wait (wall clock, bounded) until the daemon has run `cycles` servo cycles.
-bool wait_cycles(const Daemon& d, std::uint64_t cycles, double timeout_s) {
+// Wait (wall clock, bounded) until the daemon has run `cycles` servo cycles; fails at once
+// if the plant exited.
+::testing::AssertionResult wait_cycles(const Daemon& d, test::PlantProcess& plant, std::uint64_t cycles,
+                                       double timeout_s) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (d.bus().counters().cycles < cycles) {
-    if (std::chrono::steady_clock::now() > end) return false;
+    if (!plant.running())
+      return ::testing::AssertionFailure() << "strider-plant exited with status " << plant.exit_status() << " after "
+                                           << d.bus().counters().cycles << " servo cycles";
+    if (std::chrono::steady_clock::now() > end)
+      return ::testing::AssertionFailure() << "timed out after " << d.bus().counters().cycles << " servo cycles";
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  return true;
+  return ::testing::AssertionSuccess();
 }
 
 TEST(DaemonAllocation, RealtimeThreadsDoNotAllocateAfterTheFirstSecond) {
@@ -45,14 +51,14 @@ TEST(DaemonAllocation, RealtimeThreadsDoNotAllocateAfterTheFirstSecond) {
 
   Daemon d(cfg, opt);
   d.start();
-  ASSERT_TRUE(wait_cycles(d, 1000, 120.0)) << "the daemon did not run 1 s of servo cycles";
+  ASSERT_TRUE(wait_cycles(d, plant, 1000, 120.0)) << "the daemon did not run 1 s of servo cycles";
   const std::array<int, 3> tid = d.realtime_tids();
   std::array<std::size_t, 3> at_1s{};
   for (int i = 0; i < 3; ++i) {
     ASSERT_GT(tid[i], 0);
     at_1s[i] = test::allocation_count_of_thread(tid[i]);
   }
-  ASSERT_TRUE(wait_cycles(d, 3000, 240.0)) << "the daemon did not run 3 s of servo cycles";
+  ASSERT_TRUE(wait_cycles(d, plant, 3000, 240.0)) << "the daemon did not run 3 s of servo cycles";
   std::array<std::size_t, 3> at_3s{};
   for (int i = 0; i < 3; ++i) at_3s[i] = test::allocation_count_of_thread(tid[i]);
   d.request_stop();

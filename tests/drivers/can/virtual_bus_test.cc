@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <linux/can/error.h>
 #include <signal.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/un.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -404,6 +407,41 @@ TEST(VirtualBus, RecoversWhenTheHubDies) {
   }
   EXPECT_TRUE(ok);
   EXPECT_NE(dynamic_cast<VirtualCanBus*>(a.get())->hub_pid(), hub);
+}
+
+// Opening a bus retries every step: here a listener that holds the hub's address but answers
+// no hello (as a hub exiting on its linger timeout does) is replaced by a real hub while the
+// opener waits, and the open succeeds.
+TEST(VirtualBus, OpenOutlastsAHubThatAnswersNoHello) {
+  const std::string u = uri("nohello");
+  const std::string name = "t" + std::to_string(::getpid()) + "-nohello";
+  sockaddr_un addr;
+  const std::size_t len = wire::socket_address(name, &addr);
+  const int fake = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
+  ASSERT_GE(fake, 0);
+  ASSERT_EQ(::bind(fake, reinterpret_cast<const sockaddr*>(&addr), static_cast<socklen_t>(len)), 0);
+  ASSERT_EQ(::listen(fake, 8), 0);
+  const pid_t closer = run_child([fake] {  // accepts and hangs up for 400 ms, then frees the address
+    const int64_t end = mono_ns() + 400000000LL;
+    while (mono_ns() < end) {
+      pollfd p{fake, POLLIN, 0};
+      if (::poll(&p, 1, 10) == 1) {
+        const int c = ::accept(fake, nullptr, nullptr);
+        if (c >= 0) ::close(c);
+      }
+    }
+    ::close(fake);
+    return 0;
+  });
+  ::close(fake);
+  std::unique_ptr<CanBus> a;
+  ASSERT_NO_THROW(a = open_can_bus(u));
+  EXPECT_EQ(wait_child(closer), 0);
+  auto b = open_can_bus(u);
+  ASSERT_EQ(a->send(frame(0x101, 7)), CanStatus::kOk);
+  CanFrame f;
+  ASSERT_EQ(b->receive(f, kSecond), CanStatus::kOk);
+  EXPECT_EQ(value_of(f), 7u);
 }
 
 TEST(VirtualBus, SendAndReceiveDoNotAllocate) {
