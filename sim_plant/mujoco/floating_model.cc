@@ -42,12 +42,20 @@ void insert_after(std::string& xml, const std::string& anchor, const std::string
   xml.insert(pos + anchor.size(), text);
 }
 
+// MuJoCo's error text spans lines ("XML parse error 8:\nError document empty."): one line, for logs.
+std::string one_line(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  for (std::size_t p; (p = text.find('\n')) != std::string::npos;) text.replace(p, 1, " ");
+  return text;
+}
+
 }  // namespace
 
 MjModelPtr load_floating_model(const std::string& urdf_path, const FloatingModelOptions& options) {
   std::array<char, 1024> err{};
   MjModelPtr fixed(mj_loadXML(urdf_path.c_str(), nullptr, err.data(), static_cast<int>(err.size())));
-  if (!fixed) throw std::runtime_error(urdf_path + ": MuJoCo could not load the URDF: " + err.data());
+  if (!fixed) throw std::runtime_error(urdf_path + ": MuJoCo could not load the URDF (expected a URDF XML file): " +
+                                       one_line(err.data()));
   if (fixed->nbody < 2) throw std::runtime_error(urdf_path + ": URDF has no root link below the world");
 
   TempFile saved(".xml");
@@ -81,7 +89,7 @@ MjModelPtr load_floating_model(const std::string& urdf_path, const FloatingModel
     out << xml;
   }
   MjModelPtr floating(mj_loadXML(edited.path.c_str(), nullptr, err.data(), static_cast<int>(err.size())));
-  if (!floating) throw std::runtime_error(urdf_path + ": MuJoCo rejected the floating-base model: " + err.data());
+  if (!floating) throw std::runtime_error(urdf_path + ": MuJoCo rejected the floating-base model: " + one_line(err.data()));
   return floating;
 }
 

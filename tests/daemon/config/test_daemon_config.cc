@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "daemon/config/daemon_config.h"
+#include "tests/support/load_error.h"
 #include "tests/support/test_paths.h"
 
 namespace strider::daemon {
@@ -151,24 +152,12 @@ class BrokenFile : public ::testing::TestWithParam<BadCase> {
 
 TEST_P(BrokenFile, IsRejectedNamingFileKeyAndExpectation) {
   const BadCase& c = GetParam();
-  std::string expected = c.message;
-  for (std::size_t p; (p = expected.find("{dir}")) != std::string::npos;) expected.replace(p, 5, dir_.string());
-  const bool prefix = expected.size() >= 3 && expected.compare(expected.size() - 3, 3, "...") == 0;
-  if (prefix) expected.resize(expected.size() - 3);
-
   std::ofstream(path_) << edited(c.anchor, c.from, c.to);
   try {
     load_daemon_config(path_);
     FAIL() << "accepted";
   } catch (const std::runtime_error& e) {
-    const std::string msg = e.what();
-    ASSERT_EQ(msg.rfind(path_ + ": ", 0), 0u) << "message must start with the file: " << msg;
-    const std::string rest = msg.substr(path_.size() + 2);
-    if (prefix) {
-      EXPECT_EQ(rest.rfind(expected, 0), 0u) << rest;
-    } else {
-      EXPECT_EQ(rest, expected);
-    }
+    EXPECT_TRUE(test::load_error_matches(e.what(), path_, c.message, dir_.string()));
   }
 }
 
