@@ -16,6 +16,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(STRIDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STRIDER_BUILD_TESTS "Build the test suite" ON)
 option(STRIDER_BUILD_BENCH "Build the benchmarks" ON)
+option(STRIDER_FUZZ "Build the libFuzzer targets of tests/fuzz with clang, ASan and UBSan (scripts/fuzz)" OFF)
 
 # Warnings as errors for project code only (an INTERFACE target every project
 # target links PRIVATE; third-party headers come in as SYSTEM includes).
@@ -25,6 +26,14 @@ target_compile_options(strider_warnings INTERFACE
 
 if(STRIDER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(STRIDER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STRIDER_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++ (scripts/fuzz does)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -49,6 +58,9 @@ if(STRIDER_BUILD_TESTS)
   include(GoogleTest)
   include(${PROJECT_SOURCE_DIR}/cmake/StriderTesting.cmake)
   add_subdirectory(tests)
+endif()
+if(STRIDER_FUZZ AND NOT STRIDER_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)  # the test build adds it with the other test directories
 endif()
 if(STRIDER_BUILD_BENCH)
   find_package(benchmark REQUIRED)

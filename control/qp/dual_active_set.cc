@@ -14,7 +14,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDependentRatio = 1e-10;
 }  // namespace
 
-DualActiveSet::DualActiveSet(int max_n, int max_m) : max_n_(max_n), max_m_(max_m) {
+DualActiveSet::DualActiveSet(int max_n, int max_m) {
   if (max_n < 0 || max_m < 0) throw std::invalid_argument("DualActiveSet: negative maximum size");
   N_.setZero(max_m, max_n);
   J_.setZero(max_n, max_n);

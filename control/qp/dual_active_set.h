@@ -52,7 +52,6 @@ class DualActiveSet {
   void primal_dual_from_active(const Eigen::Ref<const Eigen::VectorXd>& a);
   void step_directions(); // z_ = J2 d2, r_ = R^-1 d1 from d_
 
-  int max_n_, max_m_;
   int n_ = 0, m_ = 0, q_ = 0;
   Eigen::MatrixXd N_, J_, R_, L_;
   Eigen::VectorXd lo_, hi_, row_norm_, w_, u_, d_, z_, r_, np_, tmp_;

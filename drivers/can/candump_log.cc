@@ -56,17 +56,28 @@ bool parse_candump_line(const std::string& line, CandumpRecord& out, std::string
   if (close == std::string::npos || dot == std::string::npos || dot > close) return fail(error, "expected (SECONDS.MICROS)");
   const std::string frac = line.substr(dot + 1, close - dot - 1);
   if (frac.size() != 6) return fail(error, "expected 6 fractional digits in the timestamp");
-  char* end = nullptr;
-  const long long sec = std::strtoll(line.c_str() + 1, &end, 10);
-  if (end != line.c_str() + dot) return fail(error, "bad timestamp seconds");
-  const long long usec = std::strtoll(frac.c_str(), &end, 10);
-  if (*end != '\0') return fail(error, "bad timestamp microseconds");
+  // Digits only, and at most 10 of them for the seconds: the timestamp must fit int64 ns
+  // (9.2e9 s, year 2262), so that no sign, space or overflow gets through strtoll.
+  const auto all_digits = [](const std::string& t) {
+    return !t.empty() && t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  const std::string secs = line.substr(1, dot - 1);
+  if (!all_digits(secs) || secs.size() > 10) return fail(error, "bad timestamp seconds (expected 1 to 10 digits)");
+  if (!all_digits(frac)) return fail(error, "bad timestamp microseconds");
+  const long long sec = std::strtoll(secs.c_str(), nullptr, 10);
+  const long long usec = std::strtoll(frac.c_str(), nullptr, 10);
+  if (sec > 9000000000LL) return fail(error, "timestamp seconds past 9e9 (int64 ns)");
   out.timestamp_ns = (sec * 1000000LL + usec) * 1000LL;
   p = close + 1;
   while (p < line.size() && line[p] == ' ') ++p;
   const std::size_t sp = line.find(' ', p);
   if (sp == std::string::npos) return fail(error, "expected interface name and frame");
   out.iface = line.substr(p, sp - p);
+  // A Linux interface name: 1 to 15 (IFNAMSIZ - 1) printable characters, no '/' or ':'.
+  if (out.iface.empty() || out.iface.size() > 15) return fail(error, "expected an interface name of 1 to 15 characters");
+  for (const char ch : out.iface)
+    if (!std::isgraph(static_cast<unsigned char>(ch)) || ch == '/' || ch == ':')
+      return fail(error, "interface name with a control, space, '/' or ':' character");
   p = sp + 1;
   const std::size_t hash = line.find('#', p);
   if (hash == std::string::npos) return fail(error, "expected ID#DATA");
@@ -79,7 +90,15 @@ bool parse_candump_line(const std::string& line, CandumpRecord& out, std::string
     id = id << 4 | static_cast<uint32_t>(h);
   }
   if (id_len == 8) {
-    if (!(id & CAN_ERR_FLAG)) id |= CAN_EFF_FLAG;
+    // candump -L writes a 29-bit id, or an error frame's class with CAN_ERR_FLAG; the RTR and
+    // EFF flag bits are never part of the digits (a remote frame is "ID#R").
+    if (id & CAN_ERR_FLAG) {
+      if (id & (CAN_EFF_FLAG | CAN_RTR_FLAG)) return fail(error, "error-frame id with EFF or RTR flag bits");
+    } else if (id > CAN_EFF_MASK) {
+      return fail(error, "extended id above 0x1FFFFFFF");
+    } else {
+      id |= CAN_EFF_FLAG;
+    }
   } else if (id > CAN_SFF_MASK) {
     return fail(error, "standard id above 0x7FF");
   }

@@ -1,5 +1,8 @@
 #include "daemon/telemetry/detail/msg_convert.h"
 
+#include <cstring>
+#include <type_traits>
+
 #include "daemon/telemetry/bounded_string.h"
 
 namespace strider::dds::detail {
@@ -38,7 +41,12 @@ void to_c(const OperatorCommandMsg& in, strider_msgs_OperatorCommand& out) {
 bool from_c(const strider_msgs_OperatorCommand& in, OperatorCommandMsg& out) {
   // Cyclone already rejects out-of-range enumerators when deserializing; checked again here
   // because a CommandMode outside its enumerators would reach the supervisor's switch.
-  const int mode = static_cast<int>(in.mode);
+  // Read the enum's bytes as an integer: loading a value outside the enumerators through the
+  // enum type itself is undefined behaviour (UBSan, fuzz_command).
+  std::underlying_type_t<strider_msgs_Mode> mode_raw;
+  static_assert(sizeof mode_raw == sizeof in.mode);
+  std::memcpy(&mode_raw, &in.mode, sizeof mode_raw);
+  const long long mode = static_cast<long long>(mode_raw);
   if (mode < strider_msgs_MODE_STAND || mode > strider_msgs_MODE_ESTOP) return false;
   out.seq = in.seq;
   copy_field(out.sender_id, in.sender_id);

@@ -50,10 +50,17 @@ TEST(CandumpLog, FormatAndParseRoundTripEveryFrameKind) {
 }
 
 TEST(CandumpLog, MalformedLinesAreRejected) {
-  for (const std::string l : {"", "1702540800.1 vcan0 123#00", "(1702540800.1234) vcan0 123#00",
+  for (const std::string& l : std::initializer_list<std::string>{"", "1702540800.1 vcan0 123#00", "(1702540800.1234) vcan0 123#00",
                               "(1702540800.123456) vcan0 1234#00", "(1702540800.123456) vcan0 123#0",
                               "(1702540800.123456) vcan0 123#001122334455667788", "(1702540800.123456) vcan0 800#00",
-                              "(1702540800.123456) vcan0 123##1001122334455667788", "(1702540800.123456) vcan0 12G#00"}) {
+                              "(1702540800.123456) vcan0 123##1001122334455667788", "(1702540800.123456) vcan0 12G#00",
+                              // found by fuzz_candump: seconds that overflow int64 ns, a signed time,
+                              // flag bits in an 8-digit id, an interface name with a NUL or too long
+                              "(170250040800.123462) can0 123#00", "(-1702540800.123456) can0 123#00",
+                              "(+1702540800.123456) can0 123#00", "(1702540800.123456) vcan0 52431678#DEADBEEF",
+                              "(1702540800.123456) vcan0 A0000080#0000000000000000",
+                              std::string("(1702540800.123456) ca\0n0 123#00", 34),
+                              "(1702540800.123456) a_very_long_iface0 123#00"}) {
     CandumpRecord r;
     std::string err;
     EXPECT_FALSE(parse_candump_line(l, r, &err)) << l;

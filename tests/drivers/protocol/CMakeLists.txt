@@ -2,7 +2,7 @@ strider_add_test(NAME test_codec_roundtrip SOURCES codec_roundtrip_test.cc
   LIBS strider_can_protocol LABELS unit can)
 strider_add_test(NAME test_codec_bad_frames SOURCES codec_bad_frame_test.cc
   LIBS strider_can_protocol LABELS unit can)
-strider_add_test(NAME test_codec_fuzz SOURCES codec_fuzz_test.cc
+strider_add_test(NAME test_codec_fuzz SOURCES codec_fuzz_test.cc ${PROJECT_SOURCE_DIR}/tests/fuzz/decode_all.cc
   LIBS strider_can_protocol LABELS unit can fuzz)
 strider_add_test(NAME test_bus_load SOURCES bus_load_test.cc
   LIBS strider_can_protocol LABELS unit can)

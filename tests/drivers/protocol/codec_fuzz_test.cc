@@ -3,15 +3,13 @@
 // payload (run under ASan with STRIDER_SANITIZE=ON), and whatever they accept must be in range.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <random>
 
 #include "drivers/protocol/codecs.h"
+#include "tests/fuzz/decode_all.h"
 
 namespace strider::protocol {
 namespace {
-
-bool in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
 TEST(CodecFuzz, RandomFramesNeverBreakDecoders) {
   std::mt19937_64 rng(20261214);
@@ -26,39 +24,7 @@ TEST(CodecFuzz, RandomFramesNeverBreakDecoders) {
     const auto kinds = frame_table();
     f.raw.len = (rng() & 1) ? kinds[rng() % kinds.size()].len : static_cast<uint8_t>(rng());
     for (auto& b : f.raw.data) b = static_cast<uint8_t>(rng());
-    const uint8_t node = static_cast<uint8_t>(f.raw.can_id & 0x7F);
-    RollingCounter rc;
-
-    SyncMsg s;
-    if (decode(f, s, &rc) == CodecError::kOk) {
-      ++accepted;
-      EXPECT_TRUE(s.counter >= kCounterMin && s.counter <= kCounterMax);
-    }
-    NmtMsg n;
-    accepted += decode(f, n) == CodecError::kOk;
-    HeartbeatMsg h;
-    accepted += decode(f, node, h) == CodecError::kOk;
-    EmcyMsg e;
-    accepted += decode(f, node, e) == CodecError::kOk;
-    LegCommand c;
-    if (decode(f, node, c) == CodecError::kOk) {
-      ++accepted;
-      for (const auto& v : c.valve) EXPECT_TRUE(in(v.spool_setpoint, -1, 1) && in(v.tau_des_Nm, -650, 650));
-    }
-    ValveFeedback v;
-    if (decode(f, node, v) == CodecError::kOk) {
-      ++accepted;
-      EXPECT_TRUE(in(v.pos_rad, -M_PI, M_PI) && in(v.p_A_Pa, -1e5, 32e6) && in(v.p_B_Pa, -1e5, 32e6));
-    }
-    FootFeedback ff;
-    accepted += decode(f, node, ff) == CodecError::kOk;
-    ImuFeedback imu;
-    if (decode(f, node, imu) == CodecError::kOk) {
-      ++accepted;
-      double n2 = 0;
-      for (double q : imu.q_WI_wxyz) n2 += q * q;
-      EXPECT_NEAR(std::sqrt(n2), 1.0, 0.01);
-    }
+    accepted += fuzz::decode_all(f, [](const char* what) { ADD_FAILURE() << what; });
   }
   // Random payloads of the right id and length mostly pass the range checks of wide fields, so
   // some frames are accepted: the fuzzer reached the field decoders, not only the header checks.
