@@ -46,6 +46,10 @@ std::string apply_thread_scheduling(const SchedulingRequest& req) {
 }
 
 std::string lock_process_memory() {
+#ifdef STRIDER_SANITIZED
+  // ASan / TSan reserve terabytes of shadow memory, which mlockall would try to fault in.
+  return "mlockall: skipped in a sanitizer build (its shadow memory cannot be locked)";
+#endif
   if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) return "";
   return std::string("mlockall: ") + std::strerror(errno);
 }

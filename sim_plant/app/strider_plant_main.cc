@@ -138,9 +138,14 @@ int run(const Args& a) {
     if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0)
       std::fprintf(stderr, "strider-plant: warning: SCHED_FIFO %d not permitted (%s): normal scheduling, replies may be late\n",
                    priority, std::strerror(errno));
-    // No page faults in the reply path either (the truth log's buffer, MuJoCo's arena).
+    // No page faults in the reply path either (the truth log's buffer, MuJoCo's arena); not in
+    // a sanitizer build, whose shadow memory mlockall would try to fault in.
+#ifdef STRIDER_SANITIZED
+    std::fprintf(stderr, "strider-plant: warning: mlockall skipped in a sanitizer build\n");
+#else
     if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
       std::fprintf(stderr, "strider-plant: warning: mlockall not permitted (%s)\n", std::strerror(errno));
+#endif
   }
   std::vector<std::unique_ptr<can::CanBus>> owned;
   std::vector<can::CanBus*> buses;
