@@ -11,6 +11,7 @@
 #include "daemon/striderd/rate_loops.h"
 #include "daemon/striderd/servo_loop.h"
 #include "daemon/striderd/telemetry_loop.h"
+#include "daemon/telemetry/dds_security.h"
 #include "drivers/can/open_can_bus.h"
 
 namespace strider::daemon {
@@ -91,6 +92,14 @@ Daemon::Daemon(const DaemonConfig& config, const DaemonOptions& options)
   mpc_ = std::make_unique<MpcLoop>(model_, cs_, rt,
                                    MpcLoop::Links{mpc_job_, mpc_result_, mpc_release_, mpc_done_, mpc_stats_, stop_});
   telemetry_ = std::make_unique<TelemetryLoop>(*this);
+  // Who may command the robot: say so loudly when anyone on the interfaces may.
+  if (config_.dds_enabled && options_.dds) {
+    const std::string w = dds::unsecured_warning(dds::inspect_dds_security(config_.dds_config_xml), config_.dds_config_xml);
+    if (!w.empty()) {
+      std::fputs(w.c_str(), stderr);
+      warnings_.push_back(w);
+    }
+  }
 }
 
 Daemon::~Daemon() {

@@ -85,4 +85,13 @@ int ChildProcess::wait_exit(double timeout_s) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+int ChildProcess::poll_exit() {
+  if (pid_ <= 0) return -1;
+  int status = 0;
+  const pid_t r = waitpid(pid_, &status, WNOHANG);
+  if (r == 0) return kStillRunning;
+  pid_ = -1;
+  return r > 0 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 }  // namespace strider::dds::test

@@ -20,6 +20,9 @@ class ChildProcess {
   /// Exit status (0..255) once the child exits; -1 if it is still running after timeout_s
   /// (it is then killed) or died from a signal.
   int wait_exit(double timeout_s);
+  /// Without waiting: kStillRunning while the child runs, else as wait_exit.
+  static constexpr int kStillRunning = -2;
+  int poll_exit();
 
  private:
   pid_t pid_ = -1;

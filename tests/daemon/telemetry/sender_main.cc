@@ -9,8 +9,11 @@
 //     The writer must outlive the acknowledgements: Cyclone 0.10 acknowledges a late joiner's
 //     history on receipt but delivers it only once the reader is in sync with the writer, and
 //     drops what it holds if the writer disappears first.
-// Exit codes: 1 bad arguments or set-up error, 2 no reader matched, 3 write failed, 4 no acks,
-// 5 the reader did not go away.
+//   dds_test_sender walk DOMAIN CONFIG SENDER SECONDS
+//     waits (SECONDS) for one command reader, then writes "walk at 0.3 m/s" commands at 50 Hz
+//     for SECONDS, exits 0 (the DDS Security test's operator, monitor, intruder, anyone).
+// Exit codes: 1 bad arguments or set-up error (e.g. a topic security does not allow), 2 no
+// reader matched, 3 write failed, 4 no acks, 5 the reader did not go away.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +21,7 @@
 #include <string>
 #include <thread>
 
+#include "daemon/telemetry/bounded_string.h"
 #include "daemon/telemetry/dds_domain.h"
 #include "daemon/telemetry/topics.h"
 #include "tests/daemon/telemetry/test_patterns.h"
@@ -50,11 +54,27 @@ int send_faults(const strider::dds::DdsDomain& domain, const std::string& source
   return 0;
 }
 
+int send_walk(const strider::dds::DdsDomain& domain, const std::string& sender, double seconds) {
+  strider::dds::CommandWriter writer(domain);
+  if (!writer.wait_for_readers(1, seconds)) return 2;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  for (std::uint32_t seq = 0; std::chrono::steady_clock::now() < end; ++seq) {
+    strider::dds::OperatorCommandMsg c;
+    c.seq = seq;
+    strider::dds::copy_bounded(c.sender_id, sender);
+    c.vx_mps = 0.3;
+    c.mode = strider::dds::CommandMode::kWalk;
+    if (!writer.write(c)) return 3;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 6) {
-    std::fprintf(stderr, "usage: %s commands|faults DOMAIN CONFIG SENDER COUNT\n", argv[0]);
+    std::fprintf(stderr, "usage: %s commands|faults|walk DOMAIN CONFIG SENDER COUNT|SECONDS\n", argv[0]);
     return 1;
   }
   const std::string what = argv[1];
@@ -62,6 +82,7 @@ int main(int argc, char** argv) {
     const strider::dds::DdsDomain domain(strider::dds::DdsSettings{std::atoi(argv[2]), argv[3]});
     if (what == "commands") return send_commands(domain, argv[4], std::atoi(argv[5]));
     if (what == "faults") return send_faults(domain, argv[4], std::atoi(argv[5]));
+    if (what == "walk") return send_walk(domain, argv[4], std::atof(argv[5]));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dds_test_sender: %s\n", e.what());
     return 1;
