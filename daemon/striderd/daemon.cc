@@ -79,6 +79,7 @@ Daemon::Daemon(const DaemonConfig& config, const DaemonOptions& options)
   ss.thoc_fail_ticks = config_.thoc_fail_ticks;
   ss.deadman_s = config_.deadman_s;
   ss.stand_up_s = config_.stand_up_s;
+  ss.start_damped = options_.start_damped;
   servo_ = std::make_unique<ServoLoop>(
       model_, robot_, cs_, ss, *robot_bus_,
       ServoLinks{thoc_job_, mpc_job_, thoc_result_, snapshot_, thoc_release_, mpc_release_, thoc_done_, commands_,
@@ -173,6 +174,19 @@ DaemonTiming Daemon::timing() const {
 
 std::array<int, 3> Daemon::realtime_tids() const {
   return {servo_stats_.tid.load(), thoc_stats_.tid.load(), mpc_stats_.tid.load()};
+}
+
+RealtimeHeartbeat Daemon::heartbeat() const {
+  RealtimeHeartbeat h;
+  h.servo_cycles = servo_stats_.cycles.load(std::memory_order_relaxed);
+  h.thoc_cycles = thoc_stats_.cycles.load(std::memory_order_relaxed);
+  h.mpc_cycles = mpc_stats_.cycles.load(std::memory_order_relaxed);
+  h.thoc_released = thoc_release_.latest();
+  h.thoc_done = thoc_done_.last();
+  h.mpc_released = mpc_release_.latest();
+  h.mpc_done = mpc_done_.last();
+  h.state = servo_->published_state();
+  return h;
 }
 
 const ServoSnapshot& Daemon::last_snapshot() { return snapshot_.read(); }

@@ -22,6 +22,7 @@
 #include "daemon/striderd/command_intake.h"
 #include "daemon/striderd/exchange.h"
 #include "daemon/striderd/log_record.h"
+#include "daemon/striderd/realtime_liveness.h"
 #include "daemon/striderd/thread_stats.h"
 #include "drivers/can/can_bus.h"
 #include "drivers/protocol/can_map.h"
@@ -44,6 +45,7 @@ struct DaemonOptions {
   int dds_domain = -1;          ///< -1 = config's dds.domain_id
   std::string controller_yaml;  ///< "" = config's controller file
   std::string accept_sender;    ///< "" = commands from any sender; else only this sender_id (test runs)
+  bool start_damped = false;    ///< nodes up -> damp, an operator stand stands up (systemd unit: restarts)
 };
 
 /// Timing of the daemon's threads (report.json "timing").
@@ -71,6 +73,9 @@ class Daemon {
   DaemonTiming timing() const;
   /// Kernel thread ids of servo, THOC, MPC (0 until started).
   std::array<int, 3> realtime_tids() const;
+  /// The real-time threads' heartbeat counters and the supervisor state (any thread; the
+  /// systemd watchdog feeder in main).
+  RealtimeHeartbeat heartbeat() const;
   /// Latest servo snapshot (single reader: the telemetry thread, or a test after join()).
   const ServoSnapshot& last_snapshot();
   const drivers::RobotBus& bus() const { return *robot_bus_; }

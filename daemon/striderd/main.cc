@@ -6,9 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "daemon/check/readiness_check.h"
 #include "daemon/config/daemon_config.h"
 #include "daemon/rt/monotonic_clock.h"
 #include "daemon/striderd/daemon.h"
+#include "daemon/striderd/service_notifier.h"
 
 namespace {
 
@@ -35,10 +37,22 @@ operator commands on DDS strider/command.
   --accept-sender ID   take operator commands only from this sender_id (test runs
                        sharing a DDS domain); default: any sender
   --no-dds             no DDS (no operator commands: the robot stands)
+  --start-damped       once the nodes are up, damp instead of standing up: only an
+                       operator stand (DDS strider/command) stands the robot up
+                       (the systemd unit: a restart never resumes walking)
   --duration S         stop after S seconds of daemon time (default: until signalled)
+  --check              real-time readiness check of this host for this config and
+                       exit (1 if a required item fails): kernel preemption model,
+                       SCHED_FIFO, mlockall, RT group scheduling, CPU isolation,
+                       the CAN interfaces, the servo's wakeup latency
+  --json               with --check: one JSON object instead of text
+  --check-duration S   with --check: latency measurement length (default 10 s,
+                       0 = skip)
   --help               this text
 
 SIGINT / SIGTERM: the valves are damped, logs flushed, exit status 0.
+Under systemd (Type=notify): READY=1 once the CAN nodes are up, WATCHDOG=1 while
+every real-time thread is alive (docs/deployment.md).
 )";
 
 volatile std::sig_atomic_t g_stop = 0;
@@ -50,6 +64,8 @@ int main(int argc, char** argv) {
   std::string config_path;
   daemon::DaemonOptions opt;
   double duration_s = 0.0;
+  bool check = false, json = false;
+  daemon::check::ReadinessOptions check_opt;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string k = argv[i];
@@ -59,6 +75,14 @@ int main(int argc, char** argv) {
       }
       if (k == "--timed-commands") {
         opt.timed_commands = true;
+        continue;
+      }
+      if (k == "--check" || k == "--json") {
+        (k == "--check" ? check : json) = true;
+        continue;
+      }
+      if (k == "--start-damped") {
+        opt.start_damped = true;
         continue;
       }
       if (k == "--no-dds") {
@@ -79,6 +103,12 @@ int main(int argc, char** argv) {
         if (!end || *end || d < 0 || d > 230) throw std::invalid_argument("--dds-domain: expected 0..230, got " + v);
         opt.dds_domain = static_cast<int>(d);
       }
+      else if (k == "--check-duration") {
+        char* end = nullptr;
+        check_opt.latency_duration_s = std::strtod(v.c_str(), &end);
+        if (!end || *end || !(check_opt.latency_duration_s >= 0.0) || check_opt.latency_duration_s > 3600.0)
+          throw std::invalid_argument("--check-duration: expected seconds 0..3600, got " + v);
+      }
       else if (k == "--duration") {
         char* end = nullptr;
         duration_s = std::strtod(v.c_str(), &end);
@@ -88,14 +118,28 @@ int main(int argc, char** argv) {
       }
     }
     if (config_path.empty()) throw std::invalid_argument("--config FILE is required (see --help)");
+    if (json && !check) throw std::invalid_argument("--json goes with --check");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "striderd: %s\n", e.what());
     return 2;
   }
 
+  if (check) {
+    try {
+      check_opt.bus_uri = opt.bus_uri;
+      const daemon::check::CheckReport r = daemon::check::run_readiness_check(daemon::load_daemon_config(config_path), check_opt);
+      std::fputs((json ? daemon::check::format_json(r) : daemon::check::format_text(r)).c_str(), stdout);
+      return r.ok() ? 0 : 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "striderd --check: %s\n", e.what());
+      return 2;
+    }
+  }
+
   try {
     const daemon::DaemonConfig cfg = daemon::load_daemon_config(config_path);
     daemon::Daemon d(cfg, opt);
+    daemon::ServiceNotifier notifier;
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     std::fprintf(stderr, "striderd: %s clock, buses %s\n", d.config().clock.c_str(), d.transport().c_str());
@@ -104,8 +148,10 @@ int main(int argc, char** argv) {
     while (!g_stop && !d.stop_requested()) {
       const timespec ts{0, 10'000'000};
       nanosleep(&ts, nullptr);
+      notifier.poll(1e-9 * static_cast<double>(daemon::monotonic_ns()), d.heartbeat());
       if (duration_s > 0.0 && static_cast<double>(d.bus().counters().cycles) * period >= duration_s) break;
     }
+    notifier.stopping();
     d.join();
     const daemon::DaemonTiming t = d.timing();
     std::fprintf(stderr,

@@ -26,7 +26,7 @@ ServoLoop::ServoLoop(const model::Model& model, const robot::RobotConfig& robot,
                      drivers::RobotBus& bus, ServoLinks links)
     : robot_(robot), cs_(cs), settings_(settings), bus_(bus), links_(links), estimation_(model, robot, cs),
       servo_(robot, cs), supervisor_(SupervisorSettings{settings.stand_up_s, settings.deadman_s, settings.boot_timeout_s,
-                                                        cs.height_m},
+                                                        cs.height_m, settings.start_damped},
                                      links.faults),
       initial_gait_(cs.gait), expect_(bus.nodes().size(), true), emcy_seen_(bus.nodes().size(), 0) {
   damping_torque_.valid = true;
@@ -73,6 +73,7 @@ void ServoLoop::run() {
 void ServoLoop::tick() {
   if (!nodes_started_) startup_step();
   else cyclic_step();
+  published_state_.store(static_cast<std::uint8_t>(supervisor_.state()), std::memory_order_relaxed);
 }
 
 // Start-up without SYNC (so the plant's clock does not run before the nodes do).

@@ -50,6 +50,7 @@ struct ServoLoopSettings {
   int thoc_fail_ticks = 10;
   double stand_up_s = 0.05;             ///< supervisor stand-up (estimator settling) before walking
   double deadman_s = 0.5;              ///< walking stops without a fresh operator command for this long
+  bool start_damped = false;            ///< nodes up -> damp; standing needs an operator stand (SupervisorSettings)
   double damping_Nm_s_rad = 150.0;      ///< damping law: tau = -D qd through the torque servo
   int log_every = 10;                   ///< LogRecord every N ticks (100 Hz)
 };
@@ -82,6 +83,10 @@ class ServoLoop {
 
   std::int64_t ticks() const { return tick_; }
   const Supervisor& supervisor() const { return supervisor_; }
+  /// Supervisor state at the end of the latest tick; safe from any thread (an atomic).
+  SupervisorState published_state() const {
+    return static_cast<SupervisorState>(published_state_.load(std::memory_order_relaxed));
+  }
   std::uint64_t log_records_lost() const { return log_lost_; }
 
  private:
@@ -119,6 +124,7 @@ class ServoLoop {
   std::int64_t last_tx_drop_tick_ = -1;
   std::uint64_t log_lost_ = 0;
   std::uint64_t cmd_applied_ = 0;
+  std::atomic<std::uint8_t> published_state_{0};  ///< SupervisorState after the latest tick
 };
 
 }  // namespace strider::daemon

@@ -110,8 +110,8 @@ const SupervisorOutput& Supervisor::update(double t_s, const HealthReport& h, co
       break;
     case SupervisorState::kWaitNodes:
       if (h.nodes_booted && h.feedback_complete) {
-        out_.reset_controller = true;
-        enter(SupervisorState::kStandUp, t_s);
+        out_.reset_controller = !settings_.start_damped;
+        enter(settings_.start_damped ? SupervisorState::kDamp : SupervisorState::kStandUp, t_s);
       } else if (h.nodes_booted && t_s - state_since_s_ >= 0.0) {
         out_.send_nmt_start = true;  // repeated until every node answers SYNC
       } else if (t_s - state_since_s_ > settings_.boot_timeout_s) {

@@ -6,6 +6,7 @@
 //   any controlled state --fault or operator damp--> damp;  any state --operator estop--> estop
 //   (damp and estop both send the damping law to the valves; estop latches)
 //   damp --operator stand (not walk), no fault active--> stand_up;  estop --operator damp--> damp
+//   (settings.start_damped: wait_nodes -> damp, so standing up needs an operator stand)
 //
 // Faults are conditions reported each tick in a HealthReport; the supervisor raises a
 // FaultEvent on each rising edge and clears it on the falling edge. Any active fault takes
@@ -28,6 +29,8 @@ struct SupervisorSettings {
   double deadman_s = 0.5;        ///< walking stops without a fresh operator command for this long
   double boot_timeout_s = 5.0;   ///< every node must boot within this (else kBootTimeout, retried)
   double height_m = 0.75;        ///< commanded base height
+  bool start_damped = false;     ///< nodes up -> damp (not stand_up): an operator stand is needed to stand
+                                 ///< (striderd --start-damped, systemd/striderd.service: a restart never resumes walking)
 };
 
 /// Fault conditions seen by the servo loop this tick (index -1 / false: none).

@@ -4,3 +4,10 @@ if(TARGET strider-plant)
   add_dependencies(test_daemon_alloc strider-plant)
 endif()
 strider_add_test(NAME test_command_intake SOURCES test_command_intake.cc LIBS strider_daemon LABELS unit daemon dds)
+strider_add_test(NAME test_realtime_liveness SOURCES test_realtime_liveness.cc LIBS strider_daemon LABELS unit daemon deploy)
+if(TARGET strider-plant)
+  # sd_notify READY / WATCHDOG of the striderd process on a notify socket the test owns.
+  strider_add_test(NAME test_service_notify SOURCES test_service_notify.cc
+    LIBS strider_daemon LABELS hil daemon deploy TIMEOUT 300)
+  add_dependencies(test_service_notify strider-plant striderd)
+endif()

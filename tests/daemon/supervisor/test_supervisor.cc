@@ -237,5 +237,50 @@ TEST_F(SupervisorTest, UpdateDoesNotAllocate) {
   EXPECT_EQ(guard.count(), 0u);
 }
 
+// A (re)started daemon never starts in walk: a walk command stream already running when the
+// nodes come up reaches walk only through stand_up (the controller reset) and stand.
+TEST_F(SupervisorTest, BootNeverEntersWalkBeforeStandUp) {
+  OperatorCommand w = cmd(Mode::kWalk, 1.0);
+  HealthReport h;
+  std::vector<SupervisorState> seen;
+  for (int i = 0; i < 200; ++i) {
+    if (i > 0) h = ok();
+    const SupervisorOutput& o = tick(h, &w);
+    if (seen.empty() || seen.back() != o.state) seen.push_back(o.state);
+  }
+  ASSERT_GE(seen.size(), 3u);
+  EXPECT_EQ(seen[0], SupervisorState::kWaitNodes);
+  EXPECT_EQ(seen[1], SupervisorState::kStandUp);
+}
+
+// --start-damped (the systemd unit): nodes up -> damp; walk commands keep it damped; only an
+// explicit stand stands up (with a controller reset), then walking works as usual.
+TEST(SupervisorStartDamped, ComesUpDampedAndNeedsAnOperatorStand) {
+  FaultRing faults;
+  SupervisorSettings st{0.05, 0.5, 5.0, 0.75};
+  st.start_damped = true;
+  Supervisor sup(st, faults);
+  double t = 0.0;
+  HealthReport up;
+  up.nodes_booted = up.feedback_complete = true;
+  OperatorCommand walk, stand;
+  walk.mode = Mode::kWalk;
+  walk.vx_mps = 1.0;
+  stand.mode = Mode::kStand;
+  sup.update(t += 0.001, HealthReport{}, nullptr);
+  ASSERT_EQ(sup.state(), SupervisorState::kWaitNodes);
+  const SupervisorOutput& o = sup.update(t += 0.001, up, &walk);
+  EXPECT_EQ(o.state, SupervisorState::kDamp);
+  EXPECT_TRUE(o.damping);
+  EXPECT_FALSE(o.controller_active);
+  EXPECT_FALSE(o.reset_controller);
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(sup.update(t += 0.001, up, &walk).state, SupervisorState::kDamp);
+  EXPECT_TRUE(sup.update(t += 0.001, up, &stand).reset_controller);
+  EXPECT_EQ(sup.state(), SupervisorState::kStandUp);
+  for (int i = 0; i < 60; ++i) sup.update(t += 0.001, up, nullptr);
+  EXPECT_EQ(sup.state(), SupervisorState::kStand);
+  EXPECT_EQ(sup.update(t += 0.001, up, &walk).state, SupervisorState::kWalk);
+}
+
 }  // namespace
 }  // namespace strider::daemon
