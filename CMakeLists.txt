@@ -43,6 +43,9 @@ add_subdirectory(sim_plant)
 add_subdirectory(daemon)
 add_subdirectory(tools)
 
+# Install layout, systemd units and the Debian package (docs/deployment.md).
+include(${PROJECT_SOURCE_DIR}/cmake/StriderInstall.cmake)
+
 if(STRIDER_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

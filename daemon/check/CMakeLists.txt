@@ -4,4 +4,4 @@ add_library(strider_check STATIC
 target_include_directories(strider_check PUBLIC ${STRIDER_INCLUDE_ROOT})
 target_link_libraries(strider_check
   PUBLIC strider_daemon_config strider_rt
-  PRIVATE strider_can_protocol strider_warnings)
+  PRIVATE strider_can_protocol strider_robot_config strider_controller strider_warnings)

@@ -1,5 +1,6 @@
 #pragma once
-// `striderd --check`: is this host ready to run striderd with this configuration? Kernel
+// `striderd --check`: is this host ready to run striderd with this configuration? The
+// configuration's files load (robot, URDF, controller, CAN map; else it throws), kernel
 // preemption model, SCHED_FIFO, mlockall, the RT group scheduling trap, CPU isolation, the
 // CAN map's interfaces, and the servo's wakeup latency (docs/deployment.md). Set-up code.
 #include <string>

@@ -127,8 +127,10 @@ int main(int argc, char** argv) {
   if (check) {
     try {
       check_opt.bus_uri = opt.bus_uri;
-      const daemon::check::CheckReport r = daemon::check::run_readiness_check(daemon::load_daemon_config(config_path), check_opt);
+      const daemon::DaemonConfig cfg = daemon::load_daemon_config(config_path);
+      const daemon::check::CheckReport r = daemon::check::run_readiness_check(cfg, check_opt);
       std::fputs((json ? daemon::check::format_json(r) : daemon::check::format_text(r)).c_str(), stdout);
+      if (!json) std::printf("\neffective configuration (%s):\n%s", config_path.c_str(), daemon::describe(cfg).c_str());
       return r.ok() ? 0 : 1;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "striderd --check: %s\n", e.what());
