@@ -134,7 +134,7 @@ int main(int argc, char** argv) {
       return r.ok() ? 0 : 1;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "striderd --check: %s\n", e.what());
-      return 2;
+      return 1;  // a configuration that does not load is not ready (as the daemon: exit 1)
     }
   }
 

@@ -75,12 +75,12 @@ check_root() {
   kill "${pids[-1]}" 2>/dev/null || true
   wait "${pids[-1]}" 2>/dev/null || true
 
-  # A missing file named by the configuration: exit 2, the error names it.
+  # A missing file named by the configuration: not ready (exit 1), the error names it.
   rm -rf "$work/broken" && cp -r "$root/etc/strider" "$work/broken"
   rm "$work/broken/robot/strider.urdf"
   rc=0
   "$bin/striderd" --config "$work/broken/striderd.yaml" --check --check-duration 0 > /dev/null 2> "$work/err.txt" || rc=$?
-  [ $rc -eq 2 ] || fail "$what: --check with a missing URDF: exit $rc, expected 2"
+  [ $rc -eq 1 ] || fail "$what: --check with a missing URDF: exit $rc, expected 1"
   grep -q 'strider.urdf (no such file)' "$work/err.txt" || { cat "$work/err.txt" >&2; fail "$what: the error does not name the URDF"; }
   echo "$what: ok ($(grep -o 'stopped after [0-9]* servo cycles' "$work/daemon.log"))"
 }
