@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -157,6 +158,25 @@ TEST(CanBus, ReadsARealLinkFromTheKernel) {
   EXPECT_GT(lo.mtu, 0);
   EXPECT_FALSE(read_can_link("strider-no-such-if").present);
   EXPECT_EQ(judge_can_bus("b", "socketcan:lo", 1000000, 5000000, lo).status, Status::kFail);
+}
+
+// A kernel vcan (ctest vcan_readiness_check: scripts/vcan-vm makes vcan0 in a qemu VM with
+// Debian's kernel; this host's kernel has no CAN): sysfs and rtnetlink say vcan, CAN type,
+// up, the VM's MTU, no bit timing; the verdict passes for FD (72) and fails for classic (16).
+TEST(CanBus, KernelVcanReadsAsVcan) {
+  const char* iface = std::getenv("STRIDER_CHECK_VCAN_IFACE");
+  if (!iface) GTEST_SKIP() << "runs in the vcan VM (ctest -L vcan: vcan_readiness_check)";
+  const int mtu = std::atoi(std::getenv("STRIDER_CHECK_VCAN_MTU") ? std::getenv("STRIDER_CHECK_VCAN_MTU") : "72");
+  const CanLinkInfo l = read_can_link(iface);
+  ASSERT_TRUE(l.present);
+  EXPECT_EQ(l.arp_type, 280);  // ARPHRD_CAN
+  EXPECT_TRUE(l.up);
+  EXPECT_EQ(l.mtu, mtu);
+  EXPECT_EQ(l.kind, "vcan");
+  EXPECT_EQ(l.bitrate, 0u);
+  const CheckItem it = judge_can_bus("left_leg", std::string("socketcan:") + iface, 1000000, 5000000, l);
+  EXPECT_EQ(it.status, mtu == 72 ? Status::kPass : Status::kFail) << it.reason;
+  EXPECT_NE(it.detail.find("\"kind\": \"vcan\""), std::string::npos) << it.detail;
 }
 
 TEST(Report, RequiredFailuresFailTheCheckAndJsonCarriesEveryItem) {
