@@ -70,6 +70,7 @@ dds:
   enabled: true
   domain_id: 0                   # 0..230 (DDSI ports 7400 + 250 * id)
   config: dds/loopback.xml       # Cyclone DDS XML (loopback only); "" = Cyclone's default
+  state_decimation: 2            # servo ticks per strider/state sample: 500 Hz (docs/telemetry.md)
 
 log:
   dir: ""                        # event log / CSV directory, created when missing; "" = no log files

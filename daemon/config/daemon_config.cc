@@ -135,6 +135,7 @@ DaemonConfig load_daemon_config(const std::string& path) {
   c.dds_enabled = dds.boolean("enabled");
   c.dds_domain_id = dds.integer("domain_id", 0, 230);  // DDSI ports 7400 + 250 * id stay below 65536
   c.dds_config_xml = dds.existing_file("config", "an existing Cyclone DDS XML file or \"\"", true);
+  c.dds_state_decimation = dds.integer("state_decimation", 1, 1000);  // 1 kHz .. 1 Hz at the default servo rate
   dds.finish();
 
   yaml::MapReader log = root.map("log");
@@ -192,6 +193,7 @@ std::string describe(const DaemonConfig& c) {
   line("dds.enabled", flag(c.dds_enabled));
   line("dds.domain_id", std::to_string(c.dds_domain_id));
   line("dds.config", c.dds_config_xml);
+  line("dds.state_decimation", std::to_string(c.dds_state_decimation));
   line("log.dir", c.log_dir);
   return out;
 }

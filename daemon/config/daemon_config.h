@@ -64,6 +64,7 @@ struct DaemonConfig {
   bool dds_enabled = true;     ///< dds.enabled
   int dds_domain_id = 0;       ///< dds.domain_id (0..230)
   std::string dds_config_xml;  ///< dds.config: dds/loopback.xml (Cyclone XML); "" = Cyclone's default
+  int dds_state_decimation = 2;  ///< dds.state_decimation: servo ticks per strider/state sample (2: 500 Hz)
 
   // log:
   std::string log_dir;  ///< log.dir: where the daemon writes its event log / CSV; "" = none

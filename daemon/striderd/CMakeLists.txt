@@ -1,6 +1,6 @@
 # strider_daemon: striderd's rate groups, command intake and assembly; striderd: its main.
 add_library(strider_daemon STATIC
-  servo_loop.cc rate_loops.cc command_intake.cc telemetry_loop.cc daemon.cc)
+  servo_loop.cc rate_loops.cc command_intake.cc telemetry_loop.cc telemetry_messages.cc daemon.cc)
 target_include_directories(strider_daemon PUBLIC ${STRIDER_INCLUDE_ROOT})
 target_link_libraries(strider_daemon
   PUBLIC strider_controller strider_robot_bus strider_supervisor strider_rt strider_daemon_config strider_dds

@@ -79,10 +79,11 @@ Daemon::Daemon(const DaemonConfig& config, const DaemonOptions& options)
   ss.thoc_fail_ticks = config_.thoc_fail_ticks;
   ss.deadman_s = config_.deadman_s;
   ss.stand_up_s = config_.stand_up_s;
+  ss.state_every = config_.dds_state_decimation;
   servo_ = std::make_unique<ServoLoop>(
       model_, robot_, cs_, ss, *robot_bus_,
       ServoLinks{thoc_job_, mpc_job_, thoc_result_, snapshot_, thoc_release_, mpc_release_, thoc_done_, commands_,
-                 faults_, log_, servo_stats_, stop_});
+                 faults_, log_, state_samples_, servo_stats_, stop_});
   RateLoopTiming rt{config_.servo_period_s, config_.thoc_divider, config_.mpc_divider, lockstep,
                     4.0 * config_.lockstep_reply_timeout_s};
   thoc_ = std::make_unique<ThocLoop>(model_, cs_, rt,

@@ -104,6 +104,7 @@ class Daemon {
   SpscRing<OperatorCommand, 1024> commands_;
   FaultRing faults_;
   SpscRing<LogRecord, 1024> log_;
+  StateRing state_samples_;
   ThreadStats servo_stats_, thoc_stats_, mpc_stats_;
   LatencyHistogram plan_age_us_;
   std::atomic<bool> stop_{false};

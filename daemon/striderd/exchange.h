@@ -5,12 +5,14 @@
 //   servo -> MPC   MpcJob      estimate, command and THOC's gait state at the release tick
 //   MPC   -> THOC  MpcResult   the plan, stamped with the tick it was released at
 //   THOC  -> servo ThocResult  torques and THOC's gait state (stance trust for the estimator)
-//   servo -> telemetry ServoSnapshot (the servo's tick: sensors, estimate, command sent)
+//   servo -> telemetry ServoSnapshot (the servo's tick: sensors, estimate, command sent; also
+//                      through StateRing every dds.state_decimation ticks for strider/state)
 #include <array>
 #include <cstdint>
 
 #include "control/controller/stage_types.h"
 #include "control/gait/gait_scheduler.h"
+#include "daemon/rt/spsc_ring.h"
 #include "daemon/supervisor/supervisor.h"
 
 namespace strider::daemon {
@@ -58,7 +60,12 @@ struct ServoSnapshot {
   controller::EstimatedState est;
   controller::ActuatorCommand act;   ///< what was sent (after the supervisor's override)
   controller::MotionCommand cmd;
+  std::array<bool, 2> stance{true, true};  ///< THOC's contact flags in use (both before THOC runs)
   bool feedback_complete = false;
 };
+
+/// servo -> telemetry: the snapshots for DDS strider/state, oldest first (0.25 s at 500 Hz;
+/// when full the servo drops the sample and counts it).
+using StateRing = SpscRing<ServoSnapshot, 128>;
 
 }  // namespace strider::daemon

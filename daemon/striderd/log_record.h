@@ -29,6 +29,8 @@ struct LogRecord {
   std::array<double, 6> thoc_level_residual{};
   double plan_age_ms = 0.0;
   double thoc_solve_us = 0.0, mpc_solve_us = 0.0;
+  std::uint8_t mpc_status = 0;            ///< MpcStatus of the plan in use (0 = ok)
+  std::uint8_t thoc_status = 0;           ///< THOC status (0 = ok)
 };
 
 }  // namespace strider::daemon

@@ -286,7 +286,10 @@ void ServoLoop::cyclic_step() {
   snap.est = estimation_.state();
   snap.act = act_;
   snap.cmd = out.cmd;
+  snap.stance = tr_current ? tr.torque.stance : std::array<bool, 2>{true, true};
   snap.feedback_complete = complete;
+  if (settings_.state_every > 0 && tick_ % settings_.state_every == 0 && !links_.state_samples.push(snap))
+    state_lost_.fetch_add(1, std::memory_order_relaxed);
   links_.snapshot.publish();
   if (settings_.log_every > 0 && tick_ % settings_.log_every == 0) push_log(tr);
   ++tick_;
@@ -335,8 +338,10 @@ void ServoLoop::push_log(const ThocResult& tr) {
     r.plan_age_ms = tr.plan_age_ms;
     r.thoc_solve_us = tr.torque.solve_time_us;
     r.mpc_solve_us = tr.mpc_solve_us;
+    r.mpc_status = tr.mpc_status;
+    r.thoc_status = tr.torque.thoc_status;
   }
-  if (!links_.log.push(r)) ++log_lost_;
+  if (!links_.log.push(r)) log_lost_.fetch_add(1, std::memory_order_relaxed);
 }
 
 }  // namespace strider::daemon

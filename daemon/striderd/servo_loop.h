@@ -52,6 +52,7 @@ struct ServoLoopSettings {
   double deadman_s = 0.5;              ///< walking stops without a fresh operator command for this long
   double damping_Nm_s_rad = 150.0;      ///< damping law: tau = -D qd through the torque servo
   int log_every = 10;                   ///< LogRecord every N ticks (100 Hz)
+  int state_every = 2;                  ///< ServoSnapshot into StateRing every N ticks (dds.state_decimation)
 };
 
 /// Everything the servo thread shares with the others (owned by the Daemon).
@@ -66,6 +67,7 @@ struct ServoLinks {
   SpscRing<OperatorCommand, 1024>& commands;
   FaultRing& faults;
   SpscRing<LogRecord, 1024>& log;
+  StateRing& state_samples;
   ThreadStats& stats;
   const std::atomic<bool>& stop;
 };
@@ -82,7 +84,9 @@ class ServoLoop {
 
   std::int64_t ticks() const { return tick_; }
   const Supervisor& supervisor() const { return supervisor_; }
-  std::uint64_t log_records_lost() const { return log_lost_; }
+  std::uint64_t log_records_lost() const { return log_lost_.load(std::memory_order_relaxed); }
+  /// StateRing pushes that found it full (the telemetry thread behind). Any thread.
+  std::uint64_t state_samples_lost() const { return state_lost_.load(std::memory_order_relaxed); }
 
  private:
   void startup_step();
@@ -117,7 +121,7 @@ class ServoLoop {
   std::int64_t last_mpc_status_tick_ = -1, last_thoc_status_tick_ = -1;
   std::uint64_t tx_full_seen_ = 0;
   std::int64_t last_tx_drop_tick_ = -1;
-  std::uint64_t log_lost_ = 0;
+  std::atomic<std::uint64_t> log_lost_{0}, state_lost_{0};  ///< written by the servo thread only
   std::uint64_t cmd_applied_ = 0;
 };
 

@@ -2,13 +2,28 @@
 
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <stdexcept>
 
 #include "daemon/rt/monotonic_clock.h"
 #include "daemon/striderd/daemon.h"
+#include "daemon/striderd/servo_loop.h"
 #include "daemon/telemetry/bounded_string.h"
 
 namespace strider::daemon {
+namespace {
+
+constexpr std::int64_t kTimingPeriodNs = 1'000'000'000;  // strider/timing at 1 Hz, wall clock
+
+// Wall clock for publish-to-receipt latency probes (comparable across processes and hosts
+// with synchronised clocks).
+std::int64_t unix_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+}  // namespace
 
 TelemetryLoop::TelemetryLoop(Daemon& d) : d_(d) {
   const DaemonConfig& c = d.config();
@@ -22,7 +37,11 @@ TelemetryLoop::TelemetryLoop(Daemon& d) : d_(d) {
     domain_ = std::make_unique<dds::DdsDomain>(s);
     reader_ = std::make_unique<dds::CommandReader>(*domain_);
     fault_writer_ = std::make_unique<dds::FaultWriter>(*domain_);
+    state_writer_ = std::make_unique<dds::StateWriter>(*domain_);
+    controller_writer_ = std::make_unique<dds::ControllerWriter>(*domain_);
+    timing_writer_ = std::make_unique<dds::TimingWriter>(*domain_);
   }
+  last_timing_ns_ = monotonic_ns();
   const std::string& dir = d.options_.log_dir.empty() ? c.log_dir : d.options_.log_dir;
   if (!dir.empty()) {
     const std::string csv = dir + "/striderd.csv", faults = dir + "/faults.log";
@@ -98,8 +117,40 @@ void TelemetryLoop::step() {
 
   FaultEvent e;
   while (d_.faults_.pop(e)) report_fault(e, "supervisor");
+
+  // strider/state: every queued snapshot (best effort: a slow reader loses samples, the
+  // write does not wait for it).
+  ServoSnapshot snap;
+  while (d_.state_samples_.pop(snap)) {
+    if (!state_writer_) continue;
+    dds::RobotStateMsg m = state_message(snap);
+    m.t_publish_unix_ns = unix_ns();
+    state_writer_->write(m);
+  }
   LogRecord r;
-  while (d_.log_.pop(r)) write_log_row(r);
+  while (d_.log_.pop(r)) {
+    write_log_row(r);
+    if (!controller_writer_) continue;
+    dds::ControllerStateMsg m = controller_message(r);
+    m.t_publish_unix_ns = unix_ns();
+    controller_writer_->write(m);
+  }
+  if (timing_writer_ && monotonic_ns() - last_timing_ns_ >= kTimingPeriodNs) publish_timing();
+}
+
+void TelemetryLoop::publish_timing() {
+  const std::int64_t now = monotonic_ns();
+  dds::DaemonTimingMsg m;
+  m.t_s = static_cast<double>(d_.servo_stats_.cycles.load()) * d_.config_.servo_period_s;
+  m.window_s = 1e-9 * static_cast<double>(now - last_timing_ns_);
+  last_timing_ns_ = now;
+  m.servo = thread_timing_message(d_.servo_stats_, servo_windows_);
+  m.thoc = thread_timing_message(d_.thoc_stats_, thoc_windows_);
+  m.mpc = thread_timing_message(d_.mpc_stats_, mpc_windows_);
+  m.state_samples_dropped = d_.servo_->state_samples_lost();
+  m.log_records_dropped = d_.servo_->log_records_lost();
+  m.t_publish_unix_ns = unix_ns();
+  timing_writer_->write(m);
 }
 
 void TelemetryLoop::report_fault(const FaultEvent& e, const char* source) {

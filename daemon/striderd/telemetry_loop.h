@@ -2,9 +2,11 @@
 // The telemetry / command thread (lowest priority, normal scheduling): every
 // telemetry_period_s it takes operator commands from DDS strider/command, validates them
 // (command_intake.h) and queues them for the servo thread; writes the fault events of the
-// real-time threads to stderr, DDS_DIR/faults.log and DDS strider/faults; writes the
-// controller log (LogRecord rows) to LOG_DIR/striderd.csv. It may block and allocate:
-// nothing real-time waits for it (the rings are lock-free and drop when full, counted).
+// real-time threads to stderr, LOG_DIR/faults.log and DDS strider/faults; publishes every
+// queued servo snapshot on strider/state and every controller log row on strider/controller
+// (and writes it to LOG_DIR/striderd.csv); publishes strider/timing once a second. The only
+// thread that calls DDS. It may block and allocate: nothing real-time waits for it (the rings
+// are lock-free and drop when full, counted; docs/telemetry.md).
 #include <cstdio>
 #include <deque>
 #include <memory>
@@ -12,6 +14,7 @@
 
 #include "daemon/striderd/command_intake.h"
 #include "daemon/striderd/log_record.h"
+#include "daemon/striderd/telemetry_messages.h"
 #include "daemon/supervisor/operator_command.h"
 #include "daemon/supervisor/supervisor.h"
 #include "daemon/telemetry/dds_domain.h"
@@ -38,12 +41,18 @@ class TelemetryLoop {
  private:
   void report_fault(const FaultEvent& e, const char* source);
   void write_log_row(const LogRecord& r);
+  void publish_timing();
 
   Daemon& d_;
   CommandLimits limits_;
   std::unique_ptr<dds::DdsDomain> domain_;
   std::unique_ptr<dds::CommandReader> reader_;
   std::unique_ptr<dds::FaultWriter> fault_writer_;
+  std::unique_ptr<dds::StateWriter> state_writer_;
+  std::unique_ptr<dds::ControllerWriter> controller_writer_;
+  std::unique_ptr<dds::TimingWriter> timing_writer_;
+  ThreadTimingWindows servo_windows_, thoc_windows_, mpc_windows_;
+  std::int64_t last_timing_ns_ = 0;     ///< monotonic time of the last strider/timing sample
   std::deque<OperatorCommand> pending_;
   std::FILE* csv_ = nullptr;
   std::FILE* fault_log_ = nullptr;

@@ -22,7 +22,7 @@ target_include_directories(strider_dds_types PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/
 target_link_libraries(strider_dds_types PUBLIC CycloneDDS::ddsc)
 
 add_library(strider_dds STATIC
-  dds_domain.cc topic_writer.cc topic_reader.cc
+  dds_domain.cc topic_writer.cc topic_reader.cc robot_state_msg.cc
   detail/endpoint.cc detail/msg_convert.cc)
 target_include_directories(strider_dds PUBLIC ${STRIDER_INCLUDE_ROOT})
 target_link_libraries(strider_dds PRIVATE strider_dds_types strider_warnings)

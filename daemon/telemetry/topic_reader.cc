@@ -5,10 +5,21 @@
 
 namespace strider::dds {
 
+namespace {
+
 template <class Msg>
-TopicReader<Msg>::TopicReader(const DdsDomain& domain)
+detail::TopicQos reader_qos(int history_depth) {
+  detail::TopicQos q = detail::TopicTraits<Msg>::kQos;
+  if (history_depth > 0 && q.keep_last > 0) q.keep_last = history_depth;
+  return q;
+}
+
+}  // namespace
+
+template <class Msg>
+TopicReader<Msg>::TopicReader(const DdsDomain& domain, int history_depth)
     : endpoint_(domain.participant(), detail::TopicTraits<Msg>::type(), detail::TopicTraits<Msg>::kName,
-                detail::TopicTraits<Msg>::kDurability, detail::TopicTraits<Msg>::kTakeBatch) {}
+                reader_qos<Msg>(history_depth), detail::TopicTraits<Msg>::kTakeBatch) {}
 
 template <class Msg>
 int TopicReader<Msg>::take(Msg* out, int max) {
@@ -36,11 +47,19 @@ bool TopicReader<Msg>::wait_for_writers(int n, double timeout_s) {
 }
 
 template <class Msg>
+bool TopicReader<Msg>::wait_for_data(double timeout_s) {
+  return endpoint_.wait_for_data(timeout_s);
+}
+
+template <class Msg>
 int TopicReader<Msg>::matched_writers() const {
   return endpoint_.matched_writers();
 }
 
 template class TopicReader<OperatorCommandMsg>;
 template class TopicReader<FaultEventMsg>;
+template class TopicReader<RobotStateMsg>;
+template class TopicReader<ControllerStateMsg>;
+template class TopicReader<DaemonTimingMsg>;
 
 }  // namespace strider::dds

@@ -9,12 +9,15 @@ namespace strider::dds {
 
 class DdsDomain;
 
-/// Reader of Msg (OperatorCommandMsg, FaultEventMsg). Construction throws std::runtime_error;
-/// the rest never throws.
+/// Reader of a strider message (topics.h). Construction throws std::runtime_error; the rest
+/// never throws.
 template <class Msg>
 class TopicReader {
  public:
-  explicit TopicReader(const DdsDomain& domain);
+  /// history_depth > 0: keep this many samples per writer on a keep-last topic (state,
+  /// controller, timing) instead of the topic's 1, so a reader taking every few ms loses
+  /// nothing (best effort: only the wire may still drop). Ignored on keep-all topics.
+  explicit TopicReader(const DdsDomain& domain, int history_depth = 0);
 
   /// Takes up to max received messages into out[0..max), oldest first (per writer in write
   /// order). Never blocks; no heap allocation in strider code (samples are preallocated).
@@ -25,6 +28,8 @@ class TopicReader {
   bool wait_for_writers(int n, double timeout_s);
   /// Writers matched now; -1 on a DDS error. Drops when a writer's process goes away.
   int matched_writers() const;
+  /// Blocks until a message can be taken or timeout_s passes (false). Not for real-time threads.
+  bool wait_for_data(double timeout_s);
   /// Samples dropped because they could not be represented (e.g. an OperatorCommand mode
   /// outside CommandMode); monotonic.
   std::uint64_t rejected() const { return rejected_; }

@@ -8,7 +8,7 @@ namespace strider::dds {
 template <class Msg>
 TopicWriter<Msg>::TopicWriter(const DdsDomain& domain)
     : endpoint_(domain.participant(), detail::TopicTraits<Msg>::type(), detail::TopicTraits<Msg>::kName,
-                detail::TopicTraits<Msg>::kDurability) {}
+                detail::TopicTraits<Msg>::kQos) {}
 
 template <class Msg>
 bool TopicWriter<Msg>::write(const Msg& msg) {
@@ -34,5 +34,8 @@ bool TopicWriter<Msg>::wait_for_acks(double timeout_s) {
 
 template class TopicWriter<OperatorCommandMsg>;
 template class TopicWriter<FaultEventMsg>;
+template class TopicWriter<RobotStateMsg>;
+template class TopicWriter<ControllerStateMsg>;
+template class TopicWriter<DaemonTimingMsg>;
 
 }  // namespace strider::dds

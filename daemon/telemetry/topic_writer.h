@@ -1,13 +1,13 @@
 #pragma once
 // TopicWriter<Msg>: publishes one strider message type on its DDS topic. The topic name,
-// IDL type and QoS come with the message type (topics.h lists them: CommandWriter, FaultWriter).
+// IDL type and QoS come with the message type (topics.h lists them).
 #include "daemon/telemetry/detail/endpoint.h"
 
 namespace strider::dds {
 
 class DdsDomain;
 
-/// Writer of Msg (OperatorCommandMsg, FaultEventMsg). Construction throws std::runtime_error;
+/// Writer of a strider message (topics.h). Construction throws std::runtime_error;
 /// the rest never throws. Not real-time safe (DDS locks; write may block, see write).
 template <class Msg>
 class TopicWriter {

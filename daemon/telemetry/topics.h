@@ -1,9 +1,13 @@
 #pragma once
 // The strider DDS topics (ARCHITECTURE.md, DDS): name, message, QoS, writer and reader types.
 // Types are defined once in strider.idl (module strider_msgs); the messages here are their
-// plain C++ mirrors. Every topic is reliable and keep-all on both writer and reader.
+// plain C++ mirrors. Commands and faults are reliable keep-all on writer and reader; state,
+// controller and timing are best effort keep-last 1 (docs/telemetry.md).
+#include "daemon/telemetry/controller_state_msg.h"
+#include "daemon/telemetry/daemon_timing_msg.h"
 #include "daemon/telemetry/fault_event.h"
 #include "daemon/telemetry/operator_command.h"
+#include "daemon/telemetry/robot_state_msg.h"
 #include "daemon/telemetry/topic_reader.h"
 #include "daemon/telemetry/topic_writer.h"
 
@@ -24,5 +28,22 @@ using CommandReader = TopicReader<OperatorCommandMsg>;
 inline constexpr const char* kFaultTopic = "strider/faults";
 using FaultWriter = TopicWriter<FaultEventMsg>;
 using FaultReader = TopicReader<FaultEventMsg>;
+
+/// RobotState: best effort, keep-last 1, volatile, 500 Hz (dds.state_decimation). striderd's
+/// telemetry thread writes; a reader that takes less often sees the latest sample only unless
+/// it asks for a deeper history (TopicReader's history_depth, e.g. a recorder).
+inline constexpr const char* kStateTopic = "strider/state";
+using StateWriter = TopicWriter<RobotStateMsg>;
+using StateReader = TopicReader<RobotStateMsg>;
+
+/// ControllerState: best effort, keep-last 1, volatile, 100 Hz.
+inline constexpr const char* kControllerTopic = "strider/controller";
+using ControllerWriter = TopicWriter<ControllerStateMsg>;
+using ControllerReader = TopicReader<ControllerStateMsg>;
+
+/// DaemonTiming: best effort, keep-last 1, volatile, 1 Hz.
+inline constexpr const char* kTimingTopic = "strider/timing";
+using TimingWriter = TopicWriter<DaemonTimingMsg>;
+using TimingReader = TopicReader<DaemonTimingMsg>;
 
 }  // namespace strider::dds

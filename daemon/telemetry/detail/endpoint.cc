@@ -15,12 +15,18 @@ struct Qos {
   ~Qos() { dds_delete_qos(q); }
 };
 
-// Reliable (Cyclone's default max_blocking_time, 100 ms, bounds a blocked write), keep-all,
-// with the given durability: the QoS of every strider topic carried by these endpoints.
-void set_qos(dds_qos_t* q, Durability durability) {
-  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
-  dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
-  if (durability == Durability::kTransientLocal) {
+// Reliable (Cyclone's default max_blocking_time, 100 ms, bounds a blocked write) or best
+// effort, keep-all or keep-last N, with the given durability.
+void set_qos(dds_qos_t* q, const TopicQos& t) {
+  if (t.reliable)
+    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+  else
+    dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+  if (t.keep_last > 0)
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, t.keep_last);
+  else
+    dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+  if (t.durability == Durability::kTransientLocal) {
     dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
     // What the writer keeps for late joiners is the durability-service history (Cyclone's
     // default: keep-last 1), not the writer history: keep all of it too.
@@ -41,10 +47,10 @@ using CreateFn = dds_entity_t (*)(dds_entity_t, dds_entity_t, const dds_qos_t*, 
 // A topic and, on it, the entity `create` makes (dds_create_writer or dds_create_reader), both
 // with the strider QoS. Throws naming the topic; nothing is left behind on failure.
 void create_endpoint(dds_entity_t participant, const dds_topic_descriptor_t& type, const char* topic,
-                     Durability durability, CreateFn create, const char* create_name, std::int32_t& topic_out,
+                     const TopicQos& topic_qos, CreateFn create, const char* create_name, std::int32_t& topic_out,
                      std::int32_t& entity_out) {
   Qos qos;
-  set_qos(qos.q, durability);
+  set_qos(qos.q, topic_qos);
   const dds_entity_t t = dds_create_topic(participant, &type, topic, qos.q, nullptr);
   if (t < 0) fail("dds_create_topic", topic, t);
   const dds_entity_t e = create(participant, t, qos.q, nullptr);
@@ -94,8 +100,8 @@ bool wait_matched(dds_entity_t entity, uint32_t status, int n, double timeout_s,
 // ---- writer -------------------------------------------------------------------
 
 WriterEndpoint::WriterEndpoint(std::int32_t participant, const dds_topic_descriptor& type, const char* topic,
-                               Durability durability) {
-  create_endpoint(participant, type, topic, durability, dds_create_writer, "dds_create_writer", topic_, writer_);
+                               TopicQos qos) {
+  create_endpoint(participant, type, topic, qos, dds_create_writer, "dds_create_writer", topic_, writer_);
 }
 
 WriterEndpoint::~WriterEndpoint() {
@@ -122,7 +128,7 @@ bool WriterEndpoint::wait_for_acks(double timeout_s) {
 // ---- reader -------------------------------------------------------------------
 
 ReaderEndpoint::ReaderEndpoint(std::int32_t participant, const dds_topic_descriptor& type, const char* topic,
-                               Durability durability, int batch)
+                               TopicQos qos, int batch)
     : batch_(batch < 1 ? 1 : batch),
       sample_size_(type.m_size),
       samples_(new unsigned char[static_cast<std::size_t>(batch_) * type.m_size]()),
@@ -131,10 +137,11 @@ ReaderEndpoint::ReaderEndpoint(std::int32_t participant, const dds_topic_descrip
   // Fixed-size types only (strider.idl has no unbounded strings or sequences): dds_take then
   // copies into this storage and never frees or reallocates member pointers in it.
   for (int i = 0; i < batch_; ++i) sample_ptrs_[i] = samples_.get() + static_cast<std::size_t>(i) * sample_size_;
-  create_endpoint(participant, type, topic, durability, dds_create_reader, "dds_create_reader", topic_, reader_);
+  create_endpoint(participant, type, topic, qos, dds_create_reader, "dds_create_reader", topic_, reader_);
 }
 
 ReaderEndpoint::~ReaderEndpoint() {
+  if (data_waitset_ > 0) dds_delete(data_waitset_);
   dds_delete(reader_);
   dds_delete(topic_);
 }
@@ -157,6 +164,21 @@ int ReaderEndpoint::matched_writers() const {
 
 bool ReaderEndpoint::wait_for_writers(int n, double timeout_s) {
   return wait_matched(reader_, DDS_SUBSCRIPTION_MATCHED_STATUS, n, timeout_s, [this] { return matched_writers(); });
+}
+
+bool ReaderEndpoint::wait_for_data(double timeout_s) {
+  if (data_waitset_ <= 0) {
+    const dds_entity_t cond = dds_create_readcondition(reader_, DDS_ANY_STATE);
+    if (cond < 0) return false;
+    const dds_entity_t ws = dds_create_waitset(dds_get_participant(reader_));
+    if (ws < 0 || dds_waitset_attach(ws, cond, reader_) != DDS_RETCODE_OK) {
+      if (ws > 0) dds_delete(ws);
+      dds_delete(cond);
+      return false;
+    }
+    data_waitset_ = ws;  // the condition belongs to the reader and goes with it
+  }
+  return dds_waitset_wait(data_waitset_, nullptr, 0, to_duration(timeout_s)) > 0;
 }
 
 }  // namespace strider::dds::detail

@@ -1,6 +1,6 @@
 #pragma once
-// Internal to strider_dds: a topic with one writer or one reader on it, QoS reliable and
-// keep-all, the type given by idlc's topic descriptor. TopicWriter / TopicReader (topic_writer.h,
+// Internal to strider_dds: a topic with one writer or one reader on it, with the topic's QoS
+// (TopicQos), the type given by idlc's topic descriptor. TopicWriter / TopicReader (topic_writer.h,
 // topic_reader.h) convert between the plain C++ messages and idlc's C structs.
 #include <cstddef>
 #include <cstdint>
@@ -13,11 +13,18 @@ namespace strider::dds::detail {
 
 enum class Durability { kVolatile, kTransientLocal };
 
+/// QoS of a strider topic: commands and faults reliable keep-all; state, controller and
+/// timing best effort keep-last 1 (a slow reader loses samples, never slows the writer).
+struct TopicQos {
+  bool reliable = true;
+  int keep_last = 0;  ///< history depth; 0 = keep all
+  Durability durability = Durability::kVolatile;
+};
+
 /// Topic + data writer. Set-up calls throw std::runtime_error; write / wait never throw.
 class WriterEndpoint {
  public:
-  WriterEndpoint(std::int32_t participant, const dds_topic_descriptor& type, const char* topic,
-                 Durability durability);
+  WriterEndpoint(std::int32_t participant, const dds_topic_descriptor& type, const char* topic, TopicQos qos);
   ~WriterEndpoint();
   WriterEndpoint(const WriterEndpoint&) = delete;
   WriterEndpoint& operator=(const WriterEndpoint&) = delete;
@@ -40,8 +47,9 @@ class WriterEndpoint {
 /// no pointer members, so dds_take copies into the batch without allocating samples).
 class ReaderEndpoint {
  public:
-  ReaderEndpoint(std::int32_t participant, const dds_topic_descriptor& type, const char* topic,
-                 Durability durability, int batch);
+  /// qos.keep_last is the reader's own history depth (a recorder may keep more than the writer).
+  ReaderEndpoint(std::int32_t participant, const dds_topic_descriptor& type, const char* topic, TopicQos qos,
+                 int batch);
   ~ReaderEndpoint();
   ReaderEndpoint(const ReaderEndpoint&) = delete;
   ReaderEndpoint& operator=(const ReaderEndpoint&) = delete;
@@ -59,10 +67,14 @@ class ReaderEndpoint {
   bool wait_for_writers(int n, double timeout_s);
   /// Writers currently matched (subscription matched status); -1 on a DDS error.
   int matched_writers() const;
+  /// Blocks until a sample is available to take (or timeout_s); false on timeout or error.
+  /// The waitset is made at the first call (tools only; not for a real-time thread).
+  bool wait_for_data(double timeout_s);
 
  private:
   std::int32_t topic_ = 0;
   std::int32_t reader_ = 0;
+  std::int32_t data_waitset_ = 0;  ///< waitset on a read condition (any sample), lazily made
   int batch_;
   std::size_t sample_size_;
   std::unique_ptr<unsigned char[]> samples_;  ///< batch_ samples, each sample_size_ bytes
