@@ -21,21 +21,10 @@ import math
 import os
 import sys
 
-# strider-scenario runs plain `python3`, which may be a non-Debian interpreter
-# (pyenv) without matplotlib: fall back once to Debian's own python3.
-try:
-    import matplotlib
+from agg_matplotlib import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import numpy as np
-except ImportError as exc:
-    debian_python = "/usr/bin/python3"
-    if (os.environ.get("STRIDER_PLOT_REEXEC") != "1" and os.path.exists(debian_python)
-            and os.path.realpath(sys.executable) != os.path.realpath(debian_python)):
-        os.environ["STRIDER_PLOT_REEXEC"] = "1"
-        os.execv(debian_python, [debian_python] + sys.argv)
-    sys.exit(f"plot_run.py: {exc}; install Debian's python3-matplotlib and python3-numpy (scripts/install-deps)")
+plt = pyplot("plot_run.py", "python3-matplotlib and python3-numpy")
+import numpy as np  # noqa: E402 (after the interpreter check above)
 
 
 class InputError(Exception):

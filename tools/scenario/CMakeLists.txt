@@ -10,10 +10,16 @@ target_include_directories(strider_sil PUBLIC ${STRIDER_INCLUDE_ROOT})
 target_link_libraries(strider_sil PUBLIC strider_scenario strider_controller strider_plant
   PRIVATE strider_can_protocol strider_warnings)
 
+# strider_child_process: a child process with its output in a log file (also used by the
+# strider-monitor tests).
+add_library(strider_child_process STATIC child_process.cc)
+target_include_directories(strider_child_process PUBLIC ${STRIDER_INCLUDE_ROOT})
+target_link_libraries(strider_child_process PRIVATE strider_warnings)
+
 # strider_hil: strider-plant and striderd as child processes, commands over DDS.
-add_library(strider_hil STATIC hil_run.cc child_process.cc)
+add_library(strider_hil STATIC hil_run.cc)
 target_include_directories(strider_hil PUBLIC ${STRIDER_INCLUDE_ROOT})
-target_link_libraries(strider_hil PUBLIC strider_sil PRIVATE strider_dds strider_daemon_config strider_warnings)
+target_link_libraries(strider_hil PUBLIC strider_sil strider_child_process PRIVATE strider_dds strider_daemon_config strider_warnings)
 
 add_executable(strider-scenario main.cc)
 add_dependencies(strider-scenario striderd strider-plant)

@@ -67,6 +67,11 @@ bool ChildProcess::running() {
   return false;
 }
 
+bool ChildProcess::send_signal(int sig) {
+  if (!running()) return false;
+  return ::kill(pid_, sig) == 0;
+}
+
 bool ChildProcess::wait(double timeout_s) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (running()) {

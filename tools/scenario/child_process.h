@@ -25,6 +25,9 @@ class ChildProcess {
   int terminate(double timeout_s);
   /// Wait for exit up to timeout_s; true if it exited.
   bool wait(double timeout_s);
+  /// Sends `sig` (SIGINT, SIGSTOP, SIGKILL, ...) if it still runs; false otherwise.
+  bool send_signal(int sig);
+  pid_t pid() const { return pid_; }
   const std::string& name() const { return name_; }
   const std::string& log_path() const { return log_; }
   /// Last `n` lines of its log (for error messages).
