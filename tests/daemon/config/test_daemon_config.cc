@@ -187,6 +187,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "threads.servo.period_s: expected a servo period in [0.0005, 0.005] s, got 0.01"},
         BadCase{"domain_id_out_of_range", "dds:", "domain_id: 0", "domain_id: 231",
                 "dds.domain_id: expected an integer in 0..230, got 231"},
+        BadCase{"state_decimation_zero", "dds:", "state_decimation: 2", "state_decimation: 0",
+                "dds.state_decimation: expected an integer in 1..1000, got 0"},
         BadCase{"heartbeat_past_consumer_time", "can:", "heartbeat_period_s: 0.02", "heartbeat_period_s: 0.05",
                 "can.heartbeat_period_s: expected a period in [0.001, 0.05) s (below the nodes' 50 ms consumer "
                 "time), got 0.05"},

@@ -80,12 +80,19 @@ TEST(TelemetryStall, StalledSubscribersLeaveTheServoLatencyUnchanged) {
   stalled.push_back(rig.monitor("rec2", {"record", rig.dir() + "/rec2.jsonl"}));
   stalled.push_back(rig.monitor("live", {"--period", "0.2"}));
   scenario::ChildProcess faults = rig.monitor("cmd_bad", {"cmd", "--vx", "10", "--rate", "50", "--sender", rig.sender()});
+  // They are subscribed and receiving before they stop: the recordings and the live view's
+  // output grow (stdio flushes every 4 KiB: ~3 state lines).
+  const auto size_of = [&](const std::string& f) {
+    std::error_code ec;
+    const auto n = std::filesystem::file_size(rig.dir() + f, ec);
+    return ec ? 0u : static_cast<std::uintmax_t>(n);
+  };
+  ASSERT_TRUE(rig.pump_until(30.0, [&] {
+    return size_of("/rec1.jsonl") > 0 && size_of("/rec2.jsonl") > 0 && size_of("/live.log") > 2000;
+  })) << "the stalled subscribers never received: " << rig.error();
   const std::size_t tb = rig.timing.size();
-  ASSERT_TRUE(rig.pump_until(20.0, [&] { return rig.timing.size() >= tb + 1; })) << rig.error();  // discovery
+  ASSERT_TRUE(rig.pump_until(20.0, [&] { return rig.timing.size() >= tb + 1; })) << rig.error();
   for (auto& c : stalled) ASSERT_TRUE(c.send_signal(SIGSTOP)) << c.name() << " exited early: " << c.log_tail(5);
-  // They were subscribed and receiving before they stopped.
-  for (const char* f : {"/rec1.jsonl", "/rec2.jsonl"})
-    EXPECT_GT(std::filesystem::file_size(rig.dir() + f), 0u) << f << ": the recorder received nothing before SIGSTOP";
   const double b0 = rig.timing.back().t_s;
   const std::size_t tb2 = rig.timing.size();
   const std::size_t faults_before = rig.faults.size();
