@@ -305,6 +305,19 @@ TEST_F(TelemetryHil, EstopWorksFromWalk) {
   // Walk commands keep coming: estop stays.
   ASSERT_TRUE(rig().pump_daemon_time(0.3)) << rig().error();
   EXPECT_EQ(rig().state.back().mode, dds::RobotMode::kEstop);
+
+  // strider/faults is transient-local keep-all: a monitor started now still gets every fault
+  // event of the run (the rejection, the deadman, the estop), in order.
+  std::string out;
+  ASSERT_EQ(rig().run_monitor("once_late", {"--once", "--json", "--timeout", "20"}, 60.0, &out), 0) << out;
+  const std::size_t rejected = out.find("command_rejected: "), deadman = out.find("deadman: "),
+                    estop = out.find("operator_estop: ");
+  ASSERT_NE(rejected, std::string::npos) << out;
+  ASSERT_NE(deadman, std::string::npos) << out;
+  ASSERT_NE(estop, std::string::npos) << out;
+  EXPECT_LT(rejected, deadman);
+  EXPECT_LT(deadman, estop);
+  EXPECT_NE(out.find("\"mode\": \"estop\""), std::string::npos);
 }
 
 }  // namespace
