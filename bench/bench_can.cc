@@ -51,7 +51,9 @@ void BM_VirtualBusOneWayLatency(benchmark::State& state) {
 BENCHMARK(BM_VirtualBusOneWayLatency)->UseRealTime();
 
 // A 1 kHz servo cycle on one leg bus: SYNC out, 5 feedback frames back, leg command out.
+// Arg 0: the device sends the 5 frames one by one; 1: in one send_batch (as strider-plant).
 void BM_VirtualBusServoCycle(benchmark::State& state) {
+  const bool batched = state.range(0) != 0;
   const std::string uri = "virtual:benchcyc" + std::to_string(::getpid()) + "?bitrate=0";
   auto ctl = can::open_can_bus(uri);
   auto dev = can::open_can_bus(uri);
@@ -59,16 +61,20 @@ void BM_VirtualBusServoCycle(benchmark::State& state) {
   const can::CanFrame sync = can::make_frame(0x080, d, 1, false);
   const can::CanFrame fb = can::make_frame(0x191, d, 16, true);
   const can::CanFrame cmd = can::make_frame(0x210, d, 32, true);
+  const can::CanFrame fbs[5] = {fb, fb, fb, fb, fb};
+  can::CanStatus status[5];
   can::CanFrame in;
   for (auto _ : state) {
     ctl->send(sync);
     dev->receive(in, 1000000000LL);
-    for (int i = 0; i < 5; ++i) dev->send(fb);
+    if (batched) dev->send_batch(fbs, status);
+    else
+      for (int i = 0; i < 5; ++i) dev->send(fb);
     for (int i = 0; i < 5; ++i) ctl->receive(in, 1000000000LL);
     ctl->send(cmd);
     dev->receive(in, 1000000000LL);
   }
 }
-BENCHMARK(BM_VirtualBusServoCycle)->UseRealTime();
+BENCHMARK(BM_VirtualBusServoCycle)->Arg(0)->Arg(1)->UseRealTime();
 
 }  // namespace

@@ -32,16 +32,21 @@ class ReleaseSignal {
 };
 
 /// Job completion counter: the worker stores the tick it finished; in lockstep the servo
-/// waits (spinning with short sleeps) for a given tick. Real-time safe for the worker.
+/// waits for a given tick (a short spin, then a private futex the worker wakes only while
+/// someone waits, so a worker nobody waits for makes no system call). Real-time safe for the
+/// worker (FUTEX_WAKE never blocks). One worker thread, one waiting thread.
 class CompletionCounter {
  public:
-  void done(std::int64_t tick) { done_.store(tick, std::memory_order_release); }
-  std::int64_t last() const { return done_.load(std::memory_order_acquire); }
-  /// Lockstep only: wait until last() >= tick or `abort` becomes true, at most timeout_ns. True if done.
+  void done(std::int64_t tick);
+  std::int64_t last() const { return done_.load(std::memory_order_seq_cst); }
+  /// Lockstep only: wait until last() >= tick or `abort` becomes true (looked at every 10 ms),
+  /// at most timeout_ns. True if done.
   bool wait_for(std::int64_t tick, const std::atomic<bool>& abort, std::int64_t timeout_ns) const;
 
  private:
   std::atomic<std::int64_t> done_{-1};
+  mutable std::atomic<std::uint32_t> futex_word_{0};  ///< bumped on every done(): the futex key
+  mutable std::atomic<bool> waiting_{false};
 };
 
 }  // namespace strider::daemon

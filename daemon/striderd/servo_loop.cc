@@ -195,7 +195,7 @@ void ServoLoop::cyclic_step() {
   bus_.start_cycle(tick_, t);
   const std::int64_t deadline =
       cycle_start + std::llround((settings_.lockstep ? settings_.lockstep_reply_timeout_s : settings_.feedback_timeout_s) * 1e9);
-  const bool complete = bus_.collect(deadline, expect_);
+  const bool complete = bus_.collect(deadline, expect_, &links_.stop);
   if (settings_.lockstep) {
     // A node that missed a cycle is not waited for again until it answers (bounded lockstep).
     for (std::size_t i = 0; i < expect_.size(); ++i) expect_[i] = bus_.nodes()[i].missed_cycles == 0;

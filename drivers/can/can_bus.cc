@@ -15,6 +15,15 @@ const char* to_string(CanStatus s) {
   return "unknown";
 }
 
+std::size_t CanBus::send_batch(std::span<const CanFrame> frames, std::span<CanStatus> status) {
+  std::size_t accepted = 0;
+  for (std::size_t i = 0; i < frames.size() && i < status.size(); ++i) {
+    status[i] = send(frames[i]);
+    if (status[i] == CanStatus::kOk) ++accepted;
+  }
+  return accepted;
+}
+
 bool passes_filters(uint32_t can_id, std::span<const CanFilter> filters) {
   for (const CanFilter& f : filters) {
     const bool match = (can_id & f.mask) == (f.id & f.mask);

@@ -63,6 +63,11 @@ class CanBus {
 
   /// Queues one frame for transmission; never blocks. Real-time safe.
   virtual CanStatus send(const CanFrame& frame) = 0;
+  /// Queues frames[0..n) in order, each as send(frames[i]) would, never blocking; status[i]
+  /// receives frame i's result (status.size() >= frames.size()). Returns the number accepted.
+  /// Default: a loop over send(); the virtual bus hands them to its hub in one message
+  /// (docs/can-protocol.md). Real-time safe.
+  virtual std::size_t send_batch(std::span<const CanFrame> frames, std::span<CanStatus> status);
   /// Waits up to timeout_ns (0: just poll) for the next frame passing the filters; error frames
   /// are delivered only if enabled by set_error_mask. Real-time safe (blocking only in poll(2)).
   virtual CanStatus receive(CanFrame& out, int64_t timeout_ns) = 0;

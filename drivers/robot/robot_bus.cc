@@ -69,15 +69,25 @@ RobotBus::RobotBus(const protocol::CanMap& map, std::vector<can::CanBus*> buses,
   pollfds_.reserve(buses_.size());
 }
 
-void RobotBus::send(int bus, const can::CanFrame& f) {
-  const can::CanStatus s = buses_[bus]->send(f);
+void RobotBus::count(can::CanStatus s) {
   if (s == can::CanStatus::kOk) return;
   if (s == can::CanStatus::kNoBuffer) ++counters_.tx_no_buffer;
   else ++counters_.tx_errors;
 }
 
-void RobotBus::send_all(const can::CanFrame& f) {
-  for (int b = 0; b < static_cast<int>(buses_.size()); ++b) send(b, f);
+void RobotBus::send(int bus, const can::CanFrame& f) { count(buses_[bus]->send(f)); }
+
+void RobotBus::send_all(const can::CanFrame& f) { send_all({&f, 1}); }
+
+void RobotBus::send_all(std::span<const can::CanFrame> frames) {
+  std::array<can::CanStatus, 4> status{};
+  for (int b = 0; b < static_cast<int>(buses_.size()); ++b) {
+    for (std::size_t k = 0; k < frames.size(); k += status.size()) {
+      const std::span<const can::CanFrame> part = frames.subspan(k, std::min(status.size(), frames.size() - k));
+      buses_[b]->send_batch(part, status);
+      for (std::size_t i = 0; i < part.size(); ++i) count(status[i]);
+    }
+  }
 }
 
 void RobotBus::reset_nodes(double t_s) {
@@ -105,18 +115,22 @@ void RobotBus::start_cycle(std::int64_t cycle, double t_s) {
   ++counters_.cycles;
   sync_counter_ = protocol::next_counter(sync_counter_ == 0 ? protocol::kCounterMax : sync_counter_);
   for (NodeHealth& n : nodes_) ++n.missed_cycles;  // cleared by an accepted TPDO of this cycle
-  can::CanFrame f;
-  if (protocol::encode(protocol::SyncMsg{sync_counter_}, f) == CodecError::kOk) send_all(f);
+  // SYNC, then the heartbeat when due: one send_batch per bus.
+  std::array<can::CanFrame, 2> out;
+  std::size_t n = 0;
+  if (protocol::encode(protocol::SyncMsg{sync_counter_}, out[n]) == CodecError::kOk) ++n;
   if (t_s + 1e-9 >= next_heartbeat_s_) {
     next_heartbeat_s_ = t_s + settings_.heartbeat_period_s;
-    if (protocol::encode(protocol::HeartbeatMsg{protocol::NmtState::kOperational}, map_.controller_node_id, f) ==
+    if (protocol::encode(protocol::HeartbeatMsg{protocol::NmtState::kOperational}, map_.controller_node_id, out[n]) ==
         CodecError::kOk)
-      send_all(f);
+      ++n;
   }
+  send_all({out.data(), n});
   frame_.t_s = t_s;
 }
 
-bool RobotBus::collect(std::int64_t deadline_ns, const std::vector<bool>& expect) {
+bool RobotBus::collect(std::int64_t deadline_ns, const std::vector<bool>& expect, const std::atomic<bool>* abort) {
+  constexpr std::int64_t kAbortCheckNs = 10'000'000;
   const auto complete = [&] {
     for (std::size_t i = 0; i < nodes_.size(); ++i)
       if (expect[i] && nodes_[i].last_feedback_cycle != cycle_) return false;
@@ -124,24 +138,32 @@ bool RobotBus::collect(std::int64_t deadline_ns, const std::vector<bool>& expect
   };
   pollfd fds[8];
   const int nb = std::min<int>(static_cast<int>(buses_.size()), 8);
+  // Every bus once (frames a backend already holds are not signalled on its descriptor), then
+  // only the buses poll(2) reports: a drained bus holds nothing its descriptor does not show.
+  drain(t_s_);
   for (;;) {
-    drain(t_s_);
     if (complete()) return true;
-    const std::int64_t left = deadline_ns - now_ns();
-    if (left <= 0) break;
+    std::int64_t left = deadline_ns - now_ns();
+    if (left <= 0 || (abort && abort->load(std::memory_order_relaxed))) break;
+    left = std::min(left, kAbortCheckNs);
     for (int b = 0; b < nb; ++b) fds[b] = pollfd{buses_[b]->native_handle(), POLLIN, 0};
     // ppoll: nanosecond timeout (poll(2)'s milliseconds would overshoot a sub-ms deadline).
     const timespec ts{static_cast<time_t>(left / 1'000'000'000), static_cast<long>(left % 1'000'000'000)};
-    ::ppoll(fds, static_cast<nfds_t>(nb), &ts, nullptr);
+    if (::ppoll(fds, static_cast<nfds_t>(nb), &ts, nullptr) <= 0) continue;
+    for (int b = 0; b < nb; ++b)
+      if (fds[b].revents != 0) drain_bus(b, t_s_);
   }
   ++counters_.incomplete_cycles;
   return false;
 }
 
 void RobotBus::drain(double t_s) {
+  for (int b = 0; b < static_cast<int>(buses_.size()); ++b) drain_bus(b, t_s);
+}
+
+void RobotBus::drain_bus(int b, double t_s) {
   can::CanFrame f;
-  for (int b = 0; b < static_cast<int>(buses_.size()); ++b)
-    while (buses_[b]->poll(f) == can::CanStatus::kOk) handle(b, f, t_s);
+  while (buses_[b]->poll(f) == can::CanStatus::kOk) handle(b, f, t_s);
 }
 
 void RobotBus::handle(int bus, const can::CanFrame& f, double t_s) {

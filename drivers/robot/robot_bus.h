@@ -14,7 +14,9 @@
 // Construction and set_*() are set-up; everything else is real-time safe (no allocation,
 // lock or exception; the only blocking call is poll(2) on the bus descriptors in collect()).
 #include <array>
+#include <atomic>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "control/controller/stage_types.h"
@@ -72,9 +74,10 @@ class RobotBus {
   /// Begin servo cycle `cycle` at bus time t_s: SYNC with the next counter on every bus, and
   /// the controller heartbeat when due.
   void start_cycle(std::int64_t cycle, double t_s);
-  /// Drain frames until every node with `expect[i]` answered this cycle or CLOCK_MONOTONIC
-  /// deadline_ns passed. Decodes feedback into frame(); returns true when all expected came.
-  bool collect(std::int64_t deadline_ns, const std::vector<bool>& expect);
+  /// Drain frames until every node with `expect[i]` answered this cycle, CLOCK_MONOTONIC
+  /// deadline_ns passed or `*abort` became true (checked at least every 10 ms: a long lockstep
+  /// wait ends promptly on shutdown). Decodes feedback into frame(); true when all expected came.
+  bool collect(std::int64_t deadline_ns, const std::vector<bool>& expect, const std::atomic<bool>* abort = nullptr);
   /// Handle pending frames without waiting (heartbeats / EMCY between cycles).
   void drain(double t_s);
 
@@ -100,10 +103,13 @@ class RobotBus {
   can::CanBusStatus bus_status(int b) const { return buses_[b]->status(); }
 
  private:
+  void drain_bus(int bus, double t_s);  // every pending frame of one bus
   void handle(int bus, const can::CanFrame& f, double t_s);
   void on_feedback(int node, const can::CanFrame& f);
+  void count(can::CanStatus s);  // a refused send into counters_
   void send(int bus, const can::CanFrame& f);
   void send_all(const can::CanFrame& f);
+  void send_all(std::span<const can::CanFrame> frames);  // on every bus, one send_batch per bus
 
   protocol::CanMap map_;
   std::vector<can::CanBus*> buses_;

@@ -187,7 +187,9 @@ int run(const Args& a) {
   std::fprintf(stderr, "strider-plant: ready (%s clock, %s actuators)\n", a.clock.c_str(),
                opt.actuator == plant::ActuatorKind::kHydraulic ? "hydraulic" : "ideal");
 
+  double wall_first_step = -1.0;  // the controller's first SYNC: the run's time base starts
   const auto step_once = [&]() {
+    if (wall_first_step < 0.0) wall_first_step = monotonic_s();
     if (sim.step(emu.commands()) != plant::PlantStatus::kOk) {
       std::fprintf(stderr, "strider-plant: numerical fault at t = %.3f s\n", sim.time_s());
       return false;
@@ -249,7 +251,9 @@ int run(const Args& a) {
     }
   }
   if (truth) truth->flush();
-  std::fprintf(stderr, "strider-plant: stopped at t = %.3f s (%.1f s wall)\n", sim.time_s(), monotonic_s() - wall0);
+  const double wall_end = monotonic_s();
+  std::fprintf(stderr, "strider-plant: stopped at t = %.3f s (%.1f s wall, %.2f s since the first step)\n", sim.time_s(),
+               wall_end - wall0, wall_first_step < 0.0 ? 0.0 : wall_end - wall_first_step);
   return 0;
 }
 

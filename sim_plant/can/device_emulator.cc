@@ -11,6 +11,8 @@
 namespace strider::plant {
 namespace {
 
+constexpr timespec kZero{0, 0};
+
 using protocol::NmtCommandCode;
 using protocol::NmtState;
 namespace cia408 = protocol::cia408;
@@ -27,7 +29,8 @@ int index_of(const Names& names, const std::string& name) {
 DeviceEmulator::DeviceEmulator(const protocol::CanMap& map, std::vector<can::CanBus*> buses,
                                const EmulatorOptions& options)
     : map_(map), buses_(std::move(buses)), options_(options), nodes_(map.nodes.size()),
-      syncs_seen_(map.buses.size(), 0) {
+      syncs_seen_(map.buses.size(), 0), out_(map.nodes.size()), out_status_(map.nodes.size()),
+      unread_(map.buses.size(), 1) {
   if (buses_.size() != map_.buses.size()) throw std::runtime_error("DeviceEmulator: one open bus per CAN map bus needed");
   std::array<bool, kNumHydraulic> hyd{};
   std::array<bool, kNumAnkles> ank{};
@@ -62,44 +65,77 @@ void DeviceEmulator::start(double t_s) {
   update_commands();
 }
 
-void DeviceEmulator::send(int node, can::CanFrame& f) {
+bool DeviceEmulator::outgoing(int node, can::CanFrame& f) {
   Node& n = nodes_[node];
-  if (n.silent) return;
+  if (n.silent) return false;
   if (n.garbage) {
     for (unsigned k = 0; k < f.raw.len; ++k) {
       garbage_state_ = garbage_state_ * 1664525u + 1013904223u;  // LCG: deterministic garbage
       f.raw.data[k] = static_cast<uint8_t>(garbage_state_ >> 24);
     }
   }
-  buses_[map_.nodes[node].bus]->send(f);
+  return true;
+}
+
+void DeviceEmulator::send(int node, can::CanFrame& f) {
+  if (outgoing(node, f)) buses_[map_.nodes[node].bus]->send(f);
+}
+
+void DeviceEmulator::send_out(int bus, std::size_t n) {
+  if (n > 0) buses_[bus]->send_batch({out_.data(), n}, {out_status_.data(), n});
 }
 
 int DeviceEmulator::poll(double t_s, int sync_bus) {
+  // One poll(2) says which sockets hold frames; only those (and buses that may still hold
+  // frames already read, unread_) are read: no failing read per quiet bus.
+  pollfd fds[kMaxPollBuses];
+  const int n = fill_pollfds(fds);
+  if (::ppoll(fds, static_cast<nfds_t>(n), &kZero, nullptr) < 0) mark_all_unread();
+  return poll_ready(t_s, sync_bus, fds, n);
+}
+
+int DeviceEmulator::poll_ready(double t_s, int sync_bus, const pollfd* fds, int n_fds) {
   int syncs = 0;
   can::CanFrame f;
   const auto held = [&] { return cycle_hold_ && cycle_ready(); };
-  for (int b = 0; b < static_cast<int>(buses_.size()) && !held(); ++b)
-    while (!held() && buses_[b]->poll(f) == can::CanStatus::kOk) handle(b, f, t_s, syncs, sync_bus);
+  for (int b = 0; b < static_cast<int>(buses_.size()) && !held(); ++b) {
+    if (!unread_[b] && b < n_fds && fds[b].revents == 0) continue;
+    unread_[b] = 1;  // until this bus's read ends with nothing left
+    can::CanStatus st = can::CanStatus::kOk;
+    while (!held() && (st = buses_[b]->poll(f)) == can::CanStatus::kOk) handle(b, f, t_s, syncs, sync_bus);
+    if (st != can::CanStatus::kOk) unread_[b] = 0;
+  }
   update_commands();
   return syncs;
 }
+
+int DeviceEmulator::fill_pollfds(pollfd* fds) {
+  const int n = std::min<int>(static_cast<int>(buses_.size()), kMaxPollBuses);
+  for (int b = 0; b < n; ++b) {
+    fds[b] = pollfd{buses_[b]->native_handle(), POLLIN, 0};
+    if (fds[b].fd < 0) unread_[b] = 1;  // a disconnected bus is read anyway: that reconnects it
+  }
+  return n;
+}
+
+void DeviceEmulator::mark_all_unread() { std::fill(unread_.begin(), unread_.end(), 1); }
 
 int DeviceEmulator::wait(double t_s, int bus, int64_t timeout_ns) {
   int syncs = 0;
   can::CanFrame f;
   if (buses_[bus]->receive(f, timeout_ns) == can::CanStatus::kOk) handle(bus, f, t_s, syncs, bus);
+  unread_[bus] = 1;
   return syncs + poll(t_s, bus);
 }
 
 void DeviceEmulator::wait_any(double t_s, int64_t timeout_ns) {
-  pollfd fds[8];
-  const int n = std::min<int>(static_cast<int>(buses_.size()), 8);
-  for (int b = 0; b < n; ++b) fds[b] = pollfd{buses_[b]->native_handle(), POLLIN, 0};
-  poll(t_s);  // frames the backend already holds are not signalled on the descriptor
+  pollfd fds[kMaxPollBuses];
+  const int n = fill_pollfds(fds);
+  poll_ready(t_s, 0, fds, 0);  // frames the backends already hold are not signalled on the descriptors
   if (cycle_hold_ && cycle_ready()) return;
   const timespec ts{static_cast<time_t>(timeout_ns / 1'000'000'000), static_cast<long>(timeout_ns % 1'000'000'000)};
-  ::ppoll(fds, static_cast<nfds_t>(n), &ts, nullptr);
-  poll(t_s);
+  if (::ppoll(fds, static_cast<nfds_t>(n), &ts, nullptr) < 0) mark_all_unread();
+  poll_ready(t_s, 0, fds, n);
 }
 
 long DeviceEmulator::syncs_seen_on_all() const {
@@ -185,6 +221,7 @@ uint16_t DeviceEmulator::status_word(const Node& n) const {
 
 void DeviceEmulator::on_sync(int bus, uint8_t counter) {
   const SensorReadings& s = sensors_;
+  std::size_t n_out = 0;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const auto& spec = map_.nodes[i];
     Node& n = nodes_[i];
@@ -211,17 +248,25 @@ void DeviceEmulator::on_sync(int bus, uint8_t counter) {
       e = protocol::encode(m, spec.node_id, f);
     }
     // kOutOfRange: saturated but valid; kNotFinite: do not send.
-    if (e == protocol::CodecError::kOk || e == protocol::CodecError::kOutOfRange) send(static_cast<int>(i), f);
+    if ((e == protocol::CodecError::kOk || e == protocol::CodecError::kOutOfRange) && outgoing(static_cast<int>(i), f))
+      out_[n_out++] = f;
   }
+  send_out(bus, n_out);  // in node order, as one burst
 }
 
 void DeviceEmulator::service(double t_s) {
   if (t_s + 1e-12 >= next_heartbeat_s_) {
     next_heartbeat_s_ += options_.heartbeat_period_s;
-    for (std::size_t i = 0; i < nodes_.size(); ++i) {
-      can::CanFrame f;
-      if (protocol::encode(protocol::HeartbeatMsg{nodes_[i].nmt}, map_.nodes[i].node_id, f) == protocol::CodecError::kOk)
-        send(static_cast<int>(i), f);
+    for (int b = 0; b < static_cast<int>(buses_.size()); ++b) {
+      std::size_t n_out = 0;
+      for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        can::CanFrame f;
+        if (map_.nodes[i].bus == b &&
+            protocol::encode(protocol::HeartbeatMsg{nodes_[i].nmt}, map_.nodes[i].node_id, f) == protocol::CodecError::kOk &&
+            outgoing(static_cast<int>(i), f))
+          out_[n_out++] = f;
+      }
+      send_out(b, n_out);
     }
   }
   // Controller heartbeat consumer: operational nodes go to their fail-safe on their own.

@@ -8,9 +8,12 @@
 //  - Valve nodes follow CiA 408 (cia408.h): the spool set-point of the leg command is used
 //    only when operational and the control word is kCtlActive (DEVICE MODE ACTIVE);
 //    otherwise HOLD / disabled -> spool 0.
-//  - On SYNC each operational node sends its TPDO1 (feedback) from the plant's sensors.
+//  - On SYNC each operational node sends its TPDO1 (feedback) from the plant's sensors; the
+//    TPDOs of one bus (and the producer heartbeats) go out in one CanBus::send_batch.
 //  - Fault tests: a node can be silenced or made to send garbage payloads.
 // poll()/on_sync() are allocation-free after construction.
+#include <poll.h>
+
 #include <array>
 #include <vector>
 
@@ -85,9 +88,19 @@ class DeviceEmulator {
     int plant_index = -1;   ///< hydraulic joint, ankle index, or -1 (IMU)
     double spool = 0.0;     ///< latest valve set-point / motor torque
   };
+  static constexpr int kMaxPollBuses = 8;
+  // Reads the buses that fds (n_fds entries, from fill_pollfds) report readable and those
+  // marked unread_, until each is empty or the cycle hold stops it.
+  int poll_ready(double t_s, int sync_bus, const pollfd* fds, int n_fds);
+  int fill_pollfds(pollfd* fds);
+  void mark_all_unread();
   void handle(int bus, const can::CanFrame& f, double t_s, int& syncs, int sync_bus);
   void on_sync(int bus, uint8_t counter);
   void send(int node, can::CanFrame& f);
+  // Applies node's fault injection to f; false if the node is silenced (nothing to send).
+  bool outgoing(int node, can::CanFrame& f);
+  // Sends out_[0..n) on `bus` in one CanBus::send_batch (one hub message on the virtual bus).
+  void send_out(int bus, std::size_t n);
   void update_commands();
   uint16_t status_word(const Node& n) const;
 
@@ -102,6 +115,11 @@ class DeviceEmulator {
   double next_heartbeat_s_ = 0.0;
   uint8_t sync_counter_ = 0;
   std::vector<long> syncs_seen_;
+  std::vector<can::CanFrame> out_;          ///< one bus's frames of one SYNC / heartbeat round (nodes_.size())
+  std::vector<can::CanStatus> out_status_;
+  /// Per bus: 1 if it may hold frames its descriptor does not signal (read stopped by the cycle
+  /// hold, a set-up call's stash, the rest of a batch packet); 0 after a read found it empty.
+  std::vector<char> unread_;
   bool cycle_hold_ = false;
   long cycles_consumed_ = 0;
   uint32_t garbage_state_ = 0x12345678u;

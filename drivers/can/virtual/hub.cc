@@ -5,6 +5,7 @@
 #include <poll.h>
 #include <sys/prctl.h>
 #include <sys/socket.h>
+#include <sys/uio.h>
 #include <sys/un.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -23,6 +24,7 @@ namespace {
 constexpr int kMaxNodes = 62;
 constexpr int kMaxQueue = 1024;
 constexpr int kDelayRing = 8192;
+constexpr int kRecvPackets = 8;  // packets per recvmmsg
 
 int64_t mono_ns() {
   timespec ts;
@@ -53,6 +55,7 @@ struct Node {
   QueuedFrame queue[kMaxQueue];
   int head = 0;
   int count = 0;
+  wire::Batch out;  // delivered frames not yet sent (flush)
 };
 
 struct Delayed {
@@ -81,16 +84,34 @@ class Hub {
   bool matches(const VirtualFaultRule& r, const canfd_frame& f, int32_t pid) const {
     return r.enabled && (f.can_id & r.mask) == (r.id & r.mask) && (r.sender_pid == 0 || r.sender_pid == pid);
   }
+  // Control messages keep their place after the frames already delivered to that node.
   void send_to(int n, wire::Msg& m) {
     Node& node = nodes_[n];
     if (node.fd < 0) return;
+    flush(n);
     m.tx_dropped = node.tx_dropped;
     m.rx_dropped = node.rx_dropped;
     if (::send(node.fd, &m, sizeof(m), MSG_DONTWAIT | MSG_NOSIGNAL) < 0) ++node.rx_dropped;
   }
+  // Delivered frames wait in the node's outgoing batch until the hub is about to sleep (or the
+  // batch is full, or a control message follows): one packet per node per wakeup.
+  void flush(int n) {
+    Node& node = nodes_[n];
+    wire::Batch& b = node.out;
+    if (b.count == 0) return;
+    b.type = wire::Type::kRxBatch;
+    b.tx_dropped = node.tx_dropped;
+    b.rx_dropped = node.rx_dropped;
+    if (node.fd >= 0 && ::send(node.fd, &b, b.bytes(), MSG_DONTWAIT | MSG_NOSIGNAL) < 0) node.rx_dropped += b.count;
+    b.count = 0;
+  }
+  void flush_all() {
+    for (int i = 0; i < kMaxNodes; ++i) flush(i);
+  }
   // A node that closed or died: its socket goes, frames already queued still go out (as a
   // kernel qdisc would send them); the slot is reused once the queue is empty.
   void drop_node(int n) {
+    nodes_[n].out.count = 0;
     ::close(nodes_[n].fd);
     nodes_[n].fd = -1;
     nodes_[n].closing = nodes_[n].count > 0;
@@ -102,7 +123,8 @@ class Hub {
   }
   void set_bus_off(int n, bool on);
   void handle(int n, const wire::Msg& m);
-  void enqueue(int n, const wire::Msg& m, int64_t now);
+  void enqueue(int n, const canfd_frame& frame, uint8_t fd, int64_t now);
+  void receive_from(int n);
   bool start_next(int64_t now);
   void finish_in_flight();
   void deliver(const Delayed& d);
@@ -124,6 +146,10 @@ class Hub {
   int d_count_ = 0;
   int64_t last_delivery_ns_ = 0;
   int64_t real_minus_mono_ = 0;
+  // recvmmsg buffers.
+  wire::Packet rx_[kRecvPackets];
+  iovec rx_iov_[kRecvPackets];
+  mmsghdr rx_hdr_[kRecvPackets];
 };
 
 void Hub::set_bus_off(int n, bool on) {
@@ -143,22 +169,22 @@ void Hub::set_bus_off(int n, bool on) {
   send_to(n, m);
 }
 
-void Hub::enqueue(int n, const wire::Msg& m, int64_t now) {
+void Hub::enqueue(int n, const canfd_frame& frame, uint8_t fd, int64_t now) {
   Node& node = nodes_[n];
   for (const VirtualFaultRule& r : rules_)
-    if (r.silent && matches(r, m.frame, node.pid)) return;  // a silenced node transmits nothing
+    if (r.silent && matches(r, frame, node.pid)) return;  // a silenced node transmits nothing
   if (node.bus_off || node.count >= s_.txqueue || node.count >= kMaxQueue) {
     ++node.tx_dropped;
     wire::Msg notice;
     notice.type = wire::Type::kTxDropped;
-    notice.frame = m.frame;
+    notice.frame = frame;
     notice.on = node.bus_off ? 1 : 0;
     send_to(n, notice);
     return;
   }
   QueuedFrame& q = node.queue[(node.head + node.count) % kMaxQueue];
-  q.frame = m.frame;
-  q.fd = m.fd;
+  q.frame = frame;
+  q.fd = fd;
   q.arrival_ns = now;
   ++node.count;
 }
@@ -170,7 +196,7 @@ void Hub::handle(int n, const wire::Msg& m) {
   ack.type = wire::Type::kAck;
   switch (m.type) {
     case wire::Type::kTx:
-      enqueue(n, m, now);
+      enqueue(n, m.frame, m.fd, now);
       advance(now);  // without emulation (or on an idle bus) the frame goes out at once
       return;
     case wire::Type::kHello: {
@@ -262,17 +288,61 @@ void Hub::finish_in_flight() {
 }
 
 void Hub::deliver(const Delayed& d) {
-  wire::Msg m;
-  m.type = wire::Type::kRx;
-  m.fd = d.fd;
-  m.frame = d.frame;
-  m.t_ns = d.deliver_mono_ns + real_minus_mono_;
+  const int64_t t_ns = d.deliver_mono_ns + real_minus_mono_;
   for (int i = 0; i < kMaxNodes; ++i) {
-    if (nodes_[i].fd < 0) continue;
-    const bool is_sender = i == d.sender && nodes_[i].generation == d.generation;  // slot may have been reused
-    if (is_sender && !nodes_[i].own) continue;
-    m.flags = is_sender ? wire::kFlagEcho : 0;
-    send_to(i, m);
+    Node& node = nodes_[i];
+    if (node.fd < 0) continue;
+    const bool is_sender = i == d.sender && node.generation == d.generation;  // slot may have been reused
+    if (is_sender && !node.own) continue;
+    if (node.out.count == wire::kMaxBatchFrames) flush(i);
+    wire::BatchFrame& e = node.out.frames[node.out.count++];
+    e.frame = d.frame;
+    e.fd = d.fd;
+    e.flags = is_sender ? wire::kFlagEcho : 0;
+    e.t_ns = t_ns;
+  }
+}
+
+// Reads every packet node n has sent: frames are queued for the bus in order, control
+// messages applied. recvmmsg takes up to kRecvPackets per call; fewer means the socket is empty
+// (no extra failing read to find that out).
+void Hub::receive_from(int n) {
+  for (;;) {
+    for (int k = 0; k < kRecvPackets; ++k) {
+      rx_iov_[k] = {&rx_[k], sizeof(wire::Packet)};
+      rx_hdr_[k] = {};
+      rx_hdr_[k].msg_hdr.msg_iov = &rx_iov_[k];
+      rx_hdr_[k].msg_hdr.msg_iovlen = 1;
+    }
+    const int got = ::recvmmsg(nodes_[n].fd, rx_hdr_, kRecvPackets, MSG_DONTWAIT, nullptr);
+    if (got < 0) {
+      if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return;
+      // A peer that closed with unread data reports ECONNRESET once; what it sent before
+      // is still queued and is read (and transmitted) before the EOF.
+      if (errno == ECONNRESET) continue;
+      drop_node(n);
+      return;
+    }
+    for (int k = 0; k < got; ++k) {
+      const std::size_t len = rx_hdr_[k].msg_len;
+      const wire::Packet& p = rx_[k];
+      if (len == 0) {  // EOF (no node sends empty packets): the node died or closed
+        drop_node(n);
+        return;
+      }
+      if (p.msg.type == wire::Type::kTxBatch) {
+        const int count = wire::Batch::count_for(len);
+        if (count < 0 || count != p.batch.count) continue;  // malformed packet: ignore
+        const int64_t now = mono_ns();
+        for (int f = 0; f < count; ++f) {  // as `count` kTx messages arriving at once
+          enqueue(n, p.batch.frames[f].frame, p.batch.frames[f].fd, now);
+          advance(now);
+        }
+      } else if (len == sizeof(wire::Msg)) {
+        handle(n, p.msg);
+      }  // else: malformed packet size, ignored
+    }
+    if (got < kRecvPackets) return;
   }
 }
 
@@ -331,6 +401,7 @@ void Hub::run(int listen_fd) {
       _exit(0);
     }
     if (connected == 0 && wake < 0) wake = idle_since + linger_ns + 1000000;
+    flush_all();  // everything delivered in this pass, one packet per node
     timespec ts;
     timespec* tsp = nullptr;
     if (wake >= 0) {
@@ -363,22 +434,10 @@ void Hub::run(int listen_fd) {
         node.bus_off = false;
         node.tx_dropped = node.rx_dropped = 0;
         node.head = node.count = 0;
+        node.out.count = 0;
         continue;
       }
-      const int n = map[k];
-      for (;;) {
-        wire::Msg m;
-        const ssize_t r = ::recv(nodes_[n].fd, &m, sizeof(m), MSG_DONTWAIT);
-        if (r == static_cast<ssize_t>(sizeof(m))) { handle(n, m); continue; }
-        if (r < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) break;
-        // A peer that closed with unread data reports ECONNRESET once; what it sent before
-        // is still queued and is read (and transmitted) before the EOF.
-        if (r < 0 && errno == ECONNRESET) continue;
-        if (r > 0) continue;  // malformed packet size: ignore
-        // EOF or error: the node died or closed.
-        drop_node(n);
-        break;
-      }
+      receive_from(map[k]);
     }
   }
 }

@@ -151,10 +151,10 @@ bool VirtualCanBus::try_reconnect() {
   return connect_or_spawn(kReconnectBudgetNs);
 }
 
-CanStatus VirtualCanBus::send_msg(const wire::Msg& m) {
+CanStatus VirtualCanBus::send_packet(const void* data, std::size_t bytes) {
   if (!connected_ && !try_reconnect()) return CanStatus::kDisconnected;
-  const ssize_t r = ::send(sock_, &m, sizeof(m), MSG_DONTWAIT | MSG_NOSIGNAL);
-  if (r == static_cast<ssize_t>(sizeof(m))) return CanStatus::kOk;
+  const ssize_t r = ::send(sock_, data, bytes, MSG_DONTWAIT | MSG_NOSIGNAL);
+  if (r == static_cast<ssize_t>(bytes)) return CanStatus::kOk;
   if (r < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == ENOBUFS)) return CanStatus::kNoBuffer;
   if (r < 0 && (errno == EPIPE || errno == ECONNRESET || errno == ENOTCONN)) {
     on_disconnect();
@@ -181,23 +181,89 @@ CanStatus VirtualCanBus::send(const CanFrame& frame) {
   return s;
 }
 
+std::size_t VirtualCanBus::send_batch(std::span<const CanFrame> frames, std::span<CanStatus> status) {
+  std::size_t accepted = 0;
+  std::size_t index[wire::kMaxBatchFrames];
+  const std::size_t n = frames.size() < status.size() ? frames.size() : status.size();
+  tx_batch_.type = wire::Type::kTxBatch;
+  tx_batch_.count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const CanFrame& f = frames[i];
+    // The checks of send(), frame by frame.
+    if (!valid_payload_len(f.fd, f.raw.len) || (f.fd && !fd_)) {
+      status[i] = CanStatus::kInvalidFrame;
+      continue;
+    }
+    if (bus_off_) {
+      status[i] = CanStatus::kBusOff;
+      continue;
+    }
+    if (silent_) {
+      status[i] = CanStatus::kOk;
+      ++counters_.tx_frames;
+      ++accepted;
+      continue;
+    }
+    wire::BatchFrame& e = tx_batch_.frames[tx_batch_.count];
+    e.frame = f.raw;
+    e.fd = f.fd ? 1 : 0;
+    index[tx_batch_.count++] = i;
+    if (tx_batch_.count == wire::kMaxBatchFrames) send_tx_batch(index, status, accepted);
+  }
+  if (tx_batch_.count > 0) send_tx_batch(index, status, accepted);
+  return accepted;
+}
+
+void VirtualCanBus::send_tx_batch(const std::size_t* index, std::span<CanStatus> status, std::size_t& accepted) {
+  // One packet: the hub takes all of its frames or none (a full socket buffer refuses it whole).
+  const CanStatus s = send_packet(&tx_batch_, tx_batch_.bytes());
+  for (int k = 0; k < tx_batch_.count; ++k) status[index[k]] = s;
+  if (s == CanStatus::kOk) {
+    counters_.tx_frames += tx_batch_.count;
+    accepted += tx_batch_.count;
+  }
+  if (s == CanStatus::kNoBuffer) local_no_buffer_ += tx_batch_.count;
+  tx_batch_.count = 0;
+}
+
 CanStatus VirtualCanBus::read_one(CanFrame& out, int64_t timeout_ns, bool* got_frame) {
   *got_frame = false;
+  wire::Packet& p = rx_packet_;  // holds the last batch until all of its frames are out
+  if (p.msg.type == wire::Type::kRxBatch && rx_next_ < p.batch.count) {  // the rest of it first, in order
+    const wire::BatchFrame& e = p.batch.frames[rx_next_++];
+    out.raw = e.frame;
+    out.fd = e.fd != 0;
+    out.timestamp_ns = e.t_ns;
+    *got_frame = true;
+    return CanStatus::kOk;
+  }
   if (!connected_ && !try_reconnect()) return CanStatus::kDisconnected;
-  wire::Msg m;
-  ssize_t r = ::recv(sock_, &m, sizeof(m), MSG_DONTWAIT);
+  wire::Msg& m = p.msg;
+  p.msg.type = wire::Type::kRx;  // nothing pending if the read below fails
+  ssize_t r = ::recv(sock_, &p, sizeof(p), MSG_DONTWAIT);
   if (r < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) {
     if (timeout_ns <= 0) return CanStatus::kTimeout;
-    pollfd p{sock_, POLLIN, 0};
+    pollfd pfd{sock_, POLLIN, 0};
     timespec ts{static_cast<time_t>(timeout_ns / 1000000000LL), static_cast<long>(timeout_ns % 1000000000LL)};
-    const int pr = ::ppoll(&p, 1, &ts, nullptr);
+    const int pr = ::ppoll(&pfd, 1, &ts, nullptr);
     if (pr == 0 || (pr < 0 && errno == EINTR)) return CanStatus::kTimeout;
-    r = ::recv(sock_, &m, sizeof(m), MSG_DONTWAIT);
+    r = ::recv(sock_, &p, sizeof(p), MSG_DONTWAIT);
     if (r < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) return CanStatus::kTimeout;
   }
   if (r <= 0) {  // EOF or reset: the hub died
     on_disconnect();
     return CanStatus::kDisconnected;
+  }
+  if (m.type == wire::Type::kRxBatch) {
+    const int count = wire::Batch::count_for(static_cast<std::size_t>(r));
+    if (count <= 0 || count != p.batch.count) {  // malformed: ignored
+      p.batch.count = 0;
+      return CanStatus::kTimeout;
+    }
+    hub_tx_dropped_ = p.batch.tx_dropped;
+    hub_rx_dropped_ = p.batch.rx_dropped;
+    rx_next_ = 0;
+    return read_one(out, 0, got_frame);  // the first frame (no recursion beyond one level)
   }
   if (r != static_cast<ssize_t>(sizeof(m))) return CanStatus::kTimeout;
   hub_tx_dropped_ = m.tx_dropped;

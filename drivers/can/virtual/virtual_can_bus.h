@@ -28,6 +28,8 @@ class VirtualCanBus final : public CanBus {
   VirtualCanBus& operator=(const VirtualCanBus&) = delete;
 
   CanStatus send(const CanFrame& frame) override;
+  /// Up to wire::kMaxBatchFrames frames per hub message (fewer context switches than send()).
+  std::size_t send_batch(std::span<const CanFrame> frames, std::span<CanStatus> status) override;
   CanStatus receive(CanFrame& out, int64_t timeout_ns) override;
   CanBusStatus status() const override;
   CanStatus set_filters(std::span<const CanFilter> filters) override;
@@ -35,6 +37,8 @@ class VirtualCanBus final : public CanBus {
   CanStatus set_receive_own(bool on) override;
   const std::string& name() const override { return name_; }
   bool fd_enabled() const override { return fd_; }
+  /// Readable when the hub sent a packet; frames of a batch packet already read are not
+  /// signalled (as with set-up calls): receive until kTimeout before polling this descriptor.
   int native_handle() const override { return sock_; }
 
   // ---- fault injection and bus settings (set-up / test calls; wait for the hub's ack) ----
@@ -56,7 +60,10 @@ class VirtualCanBus final : public CanBus {
     connect_errno_ = err;
   }
   bool try_reconnect();
-  CanStatus send_msg(const wire::Msg& m);
+  CanStatus send_msg(const wire::Msg& m) { return send_packet(&m, sizeof(m)); }
+  CanStatus send_packet(const void* data, std::size_t bytes);
+  // Sends tx_batch_ (its entries are frames[index[k]]) and records each frame's status.
+  void send_tx_batch(const std::size_t* index, std::span<CanStatus> status, std::size_t& accepted);
   CanStatus wait_ack(int64_t timeout_ns);
   // Reads one hub message (waiting up to timeout_ns); returns kOk with a frame in out,
   // kTimeout, or kDisconnected. Control messages are consumed; acks counted.
@@ -73,6 +80,11 @@ class VirtualCanBus final : public CanBus {
   uint32_t err_mask_ = 0;
   std::array<CanFilter, 64> filters_{};
   std::size_t n_filters_ = 1;
+  // The frames of the last kRxBatch packet not yet handed out (the hub sends a node every
+  // frame of one of its wakeups in one packet), and the batch being sent.
+  wire::Packet rx_packet_{};
+  int rx_next_ = 0;
+  wire::Batch tx_batch_{};
   // Frames that arrived while a set-up call waited for its ack.
   std::array<CanFrame, 256> stash_{};
   std::size_t stash_head_ = 0, stash_count_ = 0;

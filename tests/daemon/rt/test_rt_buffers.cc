@@ -4,6 +4,7 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <thread>
 
 #include "daemon/rt/latency_histogram.h"
@@ -141,6 +142,37 @@ TEST(ReleaseSignal, WaiterSeesNewestReleaseAndStop) {
   EXPECT_FALSE(sig.wait(2, tick, 5'000'000'000));
   stopper.join();
   EXPECT_TRUE(sig.stopped());
+}
+
+// The lockstep wait for a worker's tick: every done() is seen (none lost between the waiter's
+// check and its futex sleep, over many hand-overs with and without the worker being ahead),
+// a tick never done times out, and abort ends the wait.
+TEST(CompletionCounter, WaiterSeesEveryDoneTimesOutAndAborts) {
+  CompletionCounter done;
+  const std::atomic<bool> no_abort{false};
+  EXPECT_FALSE(done.wait_for(0, no_abort, 1'000'000));  // nothing done: times out
+  constexpr int kTicks = 2000;
+  std::atomic<std::int64_t> released{-1};
+  std::thread worker([&] {
+    for (std::int64_t k = 0; k < kTicks; ++k) {
+      while (released.load() < k) {}  // the waiter releases tick k, the worker does it
+      if (k % 3 == 0) std::this_thread::sleep_for(std::chrono::microseconds(50));  // waiter sleeps on the futex
+      done.done(k);
+    }
+  });
+  for (std::int64_t k = 0; k < kTicks; ++k) {
+    released.store(k);
+    ASSERT_TRUE(done.wait_for(k, no_abort, 5'000'000'000)) << k;
+    ASSERT_GE(done.last(), k);
+  }
+  worker.join();
+  std::atomic<bool> abort{false};
+  std::thread aborter([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    abort.store(true);
+  });
+  EXPECT_FALSE(done.wait_for(kTicks, abort, 60'000'000'000));  // returns on abort, not after 60 s
+  aborter.join();
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // The virtual CAN bus across processes (fork): delivery to every other node, per-sender
 // order, receive-own, filters, every fault kind, bitrate emulation, queue overflow, node
-// and hub death, and an allocation-free send / receive path.
+// and hub death, batched sends and deliveries, and an allocation-free send / receive path.
 #include <gtest/gtest.h>
 #include <linux/can/error.h>
 #include <signal.h>
@@ -135,19 +135,31 @@ TEST(VirtualBus, ThreeProcessesEveryFrameReachesEveryOtherNode) {
 // Lockstep: SYNC, then every device reply before the next SYNC. With the devices in one
 // process (as the plant emulates them) the reply order is the send order in every cycle, also
 // with bitrate emulation on (arbitration only reorders frames of different senders).
-TEST(VirtualBus, LockstepReplyOrderIsDeterministic) {
-  const std::string u = uri("lockstep", "bitrate=1000000&dbitrate=5000000");
+// The plant answers one bus's SYNC either frame by frame or with one send_batch: same order.
+class LockstepReplyOrder : public ::testing::TestWithParam<bool> {};
+
+TEST_P(LockstepReplyOrder, IsDeterministic) {
+  const bool batched = GetParam();
+  const std::string u = uri(batched ? "lockstep-batch" : "lockstep", "bitrate=1000000&dbitrate=5000000");
   auto ctl = open_can_bus(u);
   const uint32_t replies[] = {0x195, 0x191, 0x194, 0x192, 0x193, 0x715};  // deliberately not id-sorted
   const pid_t plant = run_child([&] {
     auto b = open_can_bus(u);
     b->send(frame(0x7FF, 0));  // ready
     CanFrame f;
+    std::vector<CanFrame> out;
+    std::vector<CanStatus> status(std::size(replies));
     for (int cycle = 0; cycle < 100; ++cycle) {
       do {
         if (b->receive(f, 5 * kSecond) != CanStatus::kOk) return 1;
       } while (f.id() != 0x080);
-      for (uint32_t id : replies) b->send(frame(id, value_of(f), 8));
+      out.clear();
+      for (uint32_t id : replies) out.push_back(frame(id, value_of(f), 8));
+      if (!batched) {
+        for (const CanFrame& r : out) b->send(r);
+      } else if (b->send_batch(out, status) != out.size()) {
+        return 2;
+      }
     }
     return 0;
   });
@@ -163,6 +175,136 @@ TEST(VirtualBus, LockstepReplyOrderIsDeterministic) {
     }
   }
   EXPECT_EQ(wait_child(plant), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(VirtualBus, LockstepReplyOrder, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "SendBatch" : "Send"; });
+
+// A batch is transmitted as that many send()s: every frame, in order, to every other node
+// (not back to the sender), each through the receiver's filters; more frames than one
+// packet holds are split over several.
+TEST(VirtualBus, SendBatchReachesEveryOtherNodeInOrderThroughFilters) {
+  const std::string u = uri("batch");
+  auto a = open_can_bus(u);
+  auto b = open_can_bus(u);
+  auto c = open_can_bus(u);
+  ASSERT_EQ(c->set_filters(std::vector<CanFilter>{{0x180, 0x780, false}}), CanStatus::kOk);  // 0x180..0x1FF
+  constexpr int kN = 2 * wire::kMaxBatchFrames + 5;
+  std::vector<CanFrame> out;
+  for (int i = 0; i < kN; ++i) out.push_back(frame(i % 2 == 0 ? 0x181 + i : 0x281 + i, static_cast<uint32_t>(i)));
+  std::vector<CanStatus> status(kN, CanStatus::kIoError);
+  ASSERT_EQ(a->send_batch(out, status), static_cast<std::size_t>(kN));
+  for (CanStatus s : status) EXPECT_EQ(s, CanStatus::kOk);
+  EXPECT_EQ(a->status().counters.tx_frames, static_cast<uint64_t>(kN));
+  CanFrame f;
+  for (int i = 0; i < kN; ++i) {
+    ASSERT_EQ(b->receive(f, kSecond), CanStatus::kOk) << i;
+    EXPECT_EQ(value_of(f), static_cast<uint32_t>(i));
+    EXPECT_EQ(f.id(), out[i].id());
+    EXPECT_GT(f.timestamp_ns, 0);
+  }
+  EXPECT_EQ(b->receive(f, 50000000), CanStatus::kTimeout);
+  for (int i = 0; i < kN; i += 2) {
+    ASSERT_EQ(c->receive(f, kSecond), CanStatus::kOk) << i;
+    EXPECT_EQ(value_of(f), static_cast<uint32_t>(i));
+  }
+  EXPECT_EQ(c->receive(f, 50000000), CanStatus::kTimeout);
+  EXPECT_EQ(c->status().counters.rx_frames, static_cast<uint64_t>((kN + 1) / 2));
+  EXPECT_EQ(a->receive(f, 50000000), CanStatus::kTimeout);  // own frames not echoed
+}
+
+// Each frame of a batch gets send()'s own verdict: an invalid frame is refused alone, and a
+// bus-off node refuses them all.
+TEST(VirtualBus, SendBatchChecksEachFrame) {
+  const std::string u = uri("batchcheck");
+  auto a = open_can_bus(u + "&fd=0");
+  auto b = open_can_bus(u);
+  CanFrame fd_frame = frame(0x102, 2);
+  fd_frame.fd = true;
+  CanFrame long_frame = frame(0x103, 3);
+  long_frame.raw.len = 12;  // not a classic length
+  const std::vector<CanFrame> out = {frame(0x101, 1), fd_frame, long_frame, frame(0x104, 4)};
+  std::vector<CanStatus> status(out.size());
+  EXPECT_EQ(a->send_batch(out, status), 2u);
+  EXPECT_EQ(status, (std::vector<CanStatus>{CanStatus::kOk, CanStatus::kInvalidFrame, CanStatus::kInvalidFrame, CanStatus::kOk}));
+  CanFrame f;
+  ASSERT_EQ(b->receive(f, kSecond), CanStatus::kOk);
+  EXPECT_EQ(value_of(f), 1u);
+  ASSERT_EQ(b->receive(f, kSecond), CanStatus::kOk);
+  EXPECT_EQ(value_of(f), 4u);
+  auto* va = dynamic_cast<VirtualCanBus*>(a.get());
+  ASSERT_NE(va, nullptr);
+  ASSERT_EQ(va->set_bus_off(true), CanStatus::kOk);
+  while (a->poll(f) == CanStatus::kOk) {}  // the hub's bus-off notice
+  ASSERT_EQ(a->status().state, BusState::kBusOff);
+  EXPECT_EQ(a->send_batch({out.data(), 1}, status), 0u);
+  EXPECT_EQ(status[0], CanStatus::kBusOff);
+}
+
+// Fault rules and the transmit queue act on each frame of a batch: a silencing rule removes
+// its id only, and with slow bit timing a batch larger than the queue loses the excess,
+// counted as no-buffer drops on the sender.
+TEST(VirtualBus, SendBatchFramesMeetRulesAndQueueOneByOne) {
+  {
+    const std::string u = uri("batchrule");
+    auto a = open_can_bus(u);
+    auto b = open_can_bus(u);
+    VirtualFaultRule silence;
+    silence.enabled = silence.silent = true;
+    silence.id = 0x192;
+    silence.mask = 0x7FF;
+    ASSERT_EQ(dynamic_cast<VirtualCanBus&>(*a).set_fault_rule(1, silence), CanStatus::kOk);
+    const std::vector<CanFrame> out = {frame(0x191, 1), frame(0x192, 2), frame(0x193, 3)};
+    std::vector<CanStatus> status(out.size());
+    ASSERT_EQ(a->send_batch(out, status), 3u);  // accepted by the controller, not transmitted
+    CanFrame f;
+    ASSERT_EQ(b->receive(f, kSecond), CanStatus::kOk);
+    EXPECT_EQ(f.id(), 0x191u);
+    ASSERT_EQ(b->receive(f, kSecond), CanStatus::kOk);
+    EXPECT_EQ(f.id(), 0x193u);
+    EXPECT_EQ(b->receive(f, 50000000), CanStatus::kTimeout);
+  }
+  {
+    const std::string u = uri("batchqueue", "bitrate=50000&txqueue=4");
+    auto a = open_can_bus(u);
+    auto b = open_can_bus(u);
+    std::vector<CanFrame> out;
+    for (uint32_t i = 0; i < 20; ++i) out.push_back(frame(0x200, i, 8));
+    std::vector<CanStatus> status(out.size());
+    ASSERT_EQ(a->send_batch(out, status), out.size());
+    std::vector<uint32_t> got;
+    CanFrame f;
+    while (b->receive(f, 200000000) == CanStatus::kOk) got.push_back(value_of(f));
+    ASSERT_GE(got.size(), 4u);   // the queue's 4 (one of them possibly already on the bus)
+    ASSERT_LT(got.size(), 20u);  // 20 frames of ~2.2 ms each do not fit a 4-frame queue
+    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], i);  // the first ones, in order
+    while (a->poll(f) == CanStatus::kOk) {}  // the hub's drop notices carry its totals
+    EXPECT_EQ(a->status().counters.tx_no_buffer, 20u - got.size());
+  }
+}
+
+// The hub hands a node everything delivered in one of its wakeups as one packet: after the
+// first frame of a 5-frame batch the descriptor is quiet, the other 4 are already here.
+TEST(VirtualBus, HubDeliversABurstInOnePacket) {
+  const std::string u = uri("burst");
+  auto a = open_can_bus(u);
+  auto b = open_can_bus(u);
+  std::vector<CanFrame> out;
+  for (uint32_t i = 0; i < 5; ++i) out.push_back(frame(0x181 + i, i));
+  std::vector<CanStatus> status(out.size());
+  ASSERT_EQ(a->send_batch(out, status), out.size());
+  pollfd p{b->native_handle(), POLLIN, 0};
+  ASSERT_EQ(::poll(&p, 1, 1000), 1);
+  CanFrame f;
+  ASSERT_EQ(b->poll(f), CanStatus::kOk);
+  EXPECT_EQ(value_of(f), 0u);
+  p.revents = 0;
+  EXPECT_EQ(::poll(&p, 1, 50), 0);  // no second packet
+  for (uint32_t i = 1; i < 5; ++i) {
+    ASSERT_EQ(b->poll(f), CanStatus::kOk);
+    EXPECT_EQ(value_of(f), i);
+  }
+  EXPECT_EQ(b->poll(f), CanStatus::kTimeout);
 }
 
 TEST(VirtualBus, ReceiveOwnIsOffByDefaultAndCanBeEnabled) {
@@ -452,12 +594,16 @@ TEST(VirtualBus, SendAndReceiveDoNotAllocate) {
   CanFrame in;
   ASSERT_EQ(a->send(out), CanStatus::kOk);  // warm up
   ASSERT_EQ(b->receive(in, kSecond), CanStatus::kOk);
+  const CanFrame batch[3] = {out, out, out};
+  CanStatus status[3];
   test::AllocationGuard guard;
   for (int i = 0; i < 200; ++i) {
     a->send(out);
     b->receive(in, kSecond);
     b->poll(in);
     (void)a->status();
+    a->send_batch(batch, status);
+    for (int k = 0; k < 3; ++k) b->receive(in, kSecond);
   }
   EXPECT_EQ(guard.count(), 0u);
 }
