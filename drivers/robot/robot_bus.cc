@@ -138,9 +138,12 @@ bool RobotBus::collect(std::int64_t deadline_ns, const std::vector<bool>& expect
   };
   pollfd fds[8];
   const int nb = std::min<int>(static_cast<int>(buses_.size()), 8);
-  // Every bus once (frames a backend already holds are not signalled on its descriptor), then
-  // only the buses poll(2) reports: a drained bus holds nothing its descriptor does not show.
-  drain(t_s_);
+  // Only the buses poll(2) reports: every read here and in drain() goes on until the bus is
+  // empty, so a backend holds no frame its descriptor does not show (frames a set-up call
+  // held back are read by the first full drain).
+  if (!drained_once_) drain(t_s_);
+  for (int b = 0; b < nb; ++b)
+    if (buses_[b]->native_handle() < 0) drain_bus(b, t_s_);  // a lost backend: reading it reconnects
   for (;;) {
     if (complete()) return true;
     std::int64_t left = deadline_ns - now_ns();
@@ -159,6 +162,7 @@ bool RobotBus::collect(std::int64_t deadline_ns, const std::vector<bool>& expect
 
 void RobotBus::drain(double t_s) {
   for (int b = 0; b < static_cast<int>(buses_.size()); ++b) drain_bus(b, t_s);
+  drained_once_ = true;
 }
 
 void RobotBus::drain_bus(int b, double t_s) {

@@ -127,6 +127,7 @@ class RobotBus {
   std::int64_t cycle_ = -1;
   double t_s_ = 0.0;
   double next_heartbeat_s_ = 0.0;
+  bool drained_once_ = false;  ///< every bus read until empty at least once (collect polls only signalled ones)
 };
 
 }  // namespace strider::drivers

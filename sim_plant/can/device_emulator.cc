@@ -99,7 +99,8 @@ int DeviceEmulator::poll_ready(double t_s, int sync_bus, const pollfd* fds, int 
   can::CanFrame f;
   const auto held = [&] { return cycle_hold_ && cycle_ready(); };
   for (int b = 0; b < static_cast<int>(buses_.size()) && !held(); ++b) {
-    if (!unread_[b] && b < n_fds && fds[b].revents == 0) continue;
+    const bool signalled = b < n_fds && fds[b].revents != 0;
+    if (!unread_[b] && !signalled) continue;
     unread_[b] = 1;  // until this bus's read ends with nothing left
     can::CanStatus st = can::CanStatus::kOk;
     while (!held() && (st = buses_[b]->poll(f)) == can::CanStatus::kOk) handle(b, f, t_s, syncs, sync_bus);
