@@ -91,7 +91,7 @@ class TreeBuilder {
     }
     const urdf::Inertial& in = *link->inertial;
     if (!(in.mass > 0.0) || !std::isfinite(in.mass))
-      fail("link '" + link->name + "': <mass value> reads as " + std::to_string(in.mass) +
+      fail("link '" + link->name + "': <mass> value reads as " + std::to_string(in.mass) +
            ", expected a finite number > 0");
     Eigen::Matrix3d I_L;
     I_L << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;

@@ -243,12 +243,12 @@ cases:
     loader: urdf
     base: config/robot/strider.urdf
     edits: [{after: "", replace: "<mass value=\"31.0000\"/>", with: "<mass value=\"nan\"/>"}]
-    expect: "link 'base': <mass value> reads as 0.000000, expected a finite number > 0"
+    expect: "link 'base': <mass> value reads as 0.000000, expected a finite number > 0"
   - name: urdf_negative_mass
     loader: urdf
     base: config/robot/strider.urdf
     edits: [{after: "", replace: "<mass value=\"31.0000\"/>", with: "<mass value=\"-31.0\"/>"}]
-    expect: "link 'base': <mass value> reads as -31.000000, expected a finite number > 0"
+    expect: "link 'base': <mass> value reads as -31.000000, expected a finite number > 0"
   - name: urdf_joint_limit_text
     loader: urdf
     base: config/robot/strider.urdf
