@@ -112,11 +112,13 @@ TEST(TelemetryStall, StalledSubscribersLeaveTheServoLatencyUnchanged) {
   ASSERT_GE(B.windows, 3);
   // The servo kept its 1 kHz releases (a blocked servo would run fewer cycles per second) ...
   EXPECT_GT(B.cycles_per_s, 0.9 * A.cycles_per_s);
-  // ... with the same late tail: a servo that waited on DDS even once per window would have a
-  // p99 of the wait (a blocked reliable write waits up to 100 ms) and overrun in bursts.
-  // Factor 2 + 100 us: the windows' spread on this shared 2-core machine (docs/telemetry.md).
-  EXPECT_LE(B.median_p99_us, 2.0 * A.median_p99_us + 100.0);
-  EXPECT_LE(B.overrun_fraction, 2.0 * A.overrun_fraction + 0.02);
+  // ... and no burst of overruns: a servo that waited on DDS (a blocked reliable write waits
+  // up to 100 ms) would lose cycles and overrun in bursts. The late tail itself is compared
+  // only against a gross bound: on this shared 2-core machine one phase's p99 moved from 119 to
+  // 714 us with nothing stalled in the servo (a full ctest -j2 beside it), so the side-by-side
+  // figures are a measurement (docs/telemetry.md), and the test catches waits of milliseconds.
+  EXPECT_LE(B.median_p99_us, 4.0 * A.median_p99_us + 2000.0);
+  EXPECT_LE(B.overrun_fraction, 2.0 * A.overrun_fraction + 0.05);
   if (!::testing::Test::HasFailure()) std::filesystem::remove_all(rig.dir());
 }
 
