@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <ctime>
+#include <filesystem>
 #include <stdexcept>
 
 #include "daemon/rt/monotonic_clock.h"
@@ -44,6 +45,10 @@ TelemetryLoop::TelemetryLoop(Daemon& d) : d_(d) {
   last_timing_ns_ = monotonic_ns();
   const std::string& dir = d.options_.log_dir.empty() ? c.log_dir : d.options_.log_dir;
   if (!dir.empty()) {
+    // log.dir and --log-dir are created when missing (docs/daemon.md).
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw std::runtime_error(dir + ": cannot create the log directory: " + ec.message());
     const std::string csv = dir + "/striderd.csv", faults = dir + "/faults.log";
     csv_ = std::fopen(csv.c_str(), "w");
     if (!csv_) throw std::runtime_error(csv + ": cannot write: " + std::strerror(errno));

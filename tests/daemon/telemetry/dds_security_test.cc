@@ -44,8 +44,7 @@ class DdsSecurity : public ::testing::Test {
     cfg.dds_config_xml = (dir_ / "striderd.xml").string();
     const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(runs_++);
     const std::string bus = "virtual:dds_security_" + tag + "?bitrate=0";
-    const fs::path logs = dir_ / ("logs_" + tag);
-    fs::create_directories(logs);
+    const fs::path logs = dir_ / ("logs_" + tag) / "daemon";  // striderd creates it (log.dir)
     DaemonOptions opt;
     opt.bus_uri = bus;
     opt.clock = "lockstep";
