@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <cmath>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -16,6 +18,7 @@
 
 #include "control/robot/load_robot_config.h"
 #include "drivers/can/open_can_bus.h"
+#include "drivers/can/virtual/virtual_can_bus.h"
 #include "drivers/protocol/can_map.h"
 #include "sim_plant/app/plant_scenario.h"
 #include "sim_plant/can/device_emulator.h"
@@ -57,7 +60,17 @@ answers on the CAN bus as the robot's valve nodes, foot motors and IMU would.
                       host). Not permitted: one warning, normal scheduling
   --silence NODE[@T]  fault test: NODE (e.g. l_knee) transmits nothing (from plant
                       time T s on; default: from power-on)
-  --garbage NODE[@T]  fault test: NODE sends random payloads (from T s on)
+  --garbage NODE[@T][:KIND]  fault test: NODE sends garbage from T s on. KIND: random
+                      (default: every frame random bytes), dlc (TPDO1 one length step
+                      short), range (a TPDO1 field one raw step past its range), frozen
+                      (TPDO1 repeats the counter of its last good frame)
+  --stuck NODE[@T]    fault test: NODE's sensor values freeze (counter still advancing)
+  --delay NODE[@T]    fault test: NODE's TPDO1 goes out one cycle late (after the next SYNC)
+  --pressure-offset NODE[@T]:PA  fault test: PA added to a valve node's chamber pressures
+  --gyro-bias NODE[@T]:RADPS  fault test: RADPS added to the IMU's rate about its x axis
+  --bus-off BUS@T:S   fault test: at plant time T every other node of CAN-map bus BUS (the
+                      controller) goes bus-off for S seconds of wall time (virtual bus
+                      only; in lockstep the plant's clock stops meanwhile: no SYNC reaches it)
   --help              this text
 )";
 
@@ -65,7 +78,8 @@ struct Args {
   std::string robot, bus, clock = "lockstep", scenario, truth, can_map;
   double duration_s = 0.0;
   std::uint64_t seed = 1;
-  std::vector<std::string> silence, garbage;   ///< NODE or NODE@T_s
+  std::vector<std::string> silence, garbage;   ///< NODE or NODE@T_s (garbage: [:KIND])
+  std::vector<std::string> stuck, delay, pressure_offset, gyro_bias, bus_off;
   int priority = -1;                           ///< SCHED_FIFO priority; -1: 85 on the real-time clock, else 0
 };
 
@@ -93,6 +107,11 @@ Args parse(int argc, char** argv) {
     }
     else if (k == "--silence") a.silence.push_back(v);
     else if (k == "--garbage") a.garbage.push_back(v);
+    else if (k == "--stuck") a.stuck.push_back(v);
+    else if (k == "--delay") a.delay.push_back(v);
+    else if (k == "--pressure-offset") a.pressure_offset.push_back(v);
+    else if (k == "--gyro-bias") a.gyro_bias.push_back(v);
+    else if (k == "--bus-off") a.bus_off.push_back(v);
     else throw std::invalid_argument("unknown option " + k + " (see --help)");
   }
   if (a.robot.empty() || a.bus.empty()) throw std::invalid_argument("--robot and --bus are required (see --help)");
@@ -106,6 +125,120 @@ double monotonic_s() {
   timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+// A node fault from a plant time on: "NODE[@T][:ARG]" parsed, `apply` sets it.
+struct TimedFault {
+  std::string node;
+  double t_s = 0.0;
+  std::string what;
+  std::function<void(plant::NodeFault&)> apply;
+};
+
+struct FaultSpec {
+  std::string name, arg;
+  double t_s = 0.0;
+};
+
+FaultSpec parse_fault_spec(const std::string& option, const std::string& spec, bool arg_required) {
+  FaultSpec f;
+  const auto colon = spec.find(':');
+  const std::string head = spec.substr(0, colon);
+  if (colon != std::string::npos) f.arg = spec.substr(colon + 1);
+  if (arg_required && f.arg.empty()) throw std::invalid_argument(option + " " + spec + ": expected NAME[@T]:VALUE");
+  const auto at = head.find('@');
+  f.name = head.substr(0, at);
+  if (at != std::string::npos) {
+    char* end = nullptr;
+    f.t_s = std::strtod(head.c_str() + at + 1, &end);
+    if (!end || *end || !(f.t_s >= 0.0)) throw std::invalid_argument(option + " " + spec + ": expected NAME@T with T >= 0 s");
+  }
+  return f;
+}
+
+double parse_number(const std::string& option, const std::string& spec, const std::string& v) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || !end || *end || !std::isfinite(x)) throw std::invalid_argument(option + " " + spec + ": expected a number after ':', got '" + v + "'");
+  return x;
+}
+
+std::vector<TimedFault> node_faults(const Args& a, const protocol::CanMap& map) {
+  std::vector<TimedFault> out;
+  const auto add = [&](const char* option, const std::vector<std::string>& specs, bool arg, auto make) {
+    for (const std::string& spec : specs) {
+      const FaultSpec f = parse_fault_spec(option, spec, arg);
+      if (map.find_node(f.name) < 0) throw std::invalid_argument(std::string(option) + " " + spec + ": no node '" + f.name + "' in the CAN map");
+      TimedFault t{f.name, f.t_s, "", {}};
+      make(option, spec, f, map.nodes[map.find_node(f.name)], t);
+      out.push_back(std::move(t));
+    }
+  };
+  // Faults without a value: one flag of NodeFault set from the onset.
+  const auto flag = [&](const char* option, const std::vector<std::string>& specs, const char* what, bool plant::NodeFault::*on) {
+    add(option, specs, false, [what, on](auto, auto&, const FaultSpec&, auto&, TimedFault& t) {
+      t.what = what;
+      t.apply = [on](plant::NodeFault& n) { n.*on = true; };
+    });
+  };
+  flag("--silence", a.silence, "silenced", &plant::NodeFault::silent);
+  flag("--stuck", a.stuck, "sensor values frozen", &plant::NodeFault::stuck);
+  flag("--delay", a.delay, "TPDO1 one cycle late", &plant::NodeFault::delayed);
+  add("--garbage", a.garbage, false, [](auto, auto&, const FaultSpec& f, auto&, TimedFault& t) {
+    const plant::GarbageKind k = plant::parse_garbage_kind(f.arg.empty() ? "random" : f.arg);
+    t.what = std::string("sends garbage (") + plant::to_string(k) + ")";
+    t.apply = [k](plant::NodeFault& n) { n.garbage = k; };
+  });
+  // Faults with a value: one number of NodeFault, for one kind of node.
+  const auto valued = [&](const char* option, const std::vector<std::string>& specs, protocol::NodeKind kind,
+                          const char* kind_name, const char* what, double plant::NodeFault::*value) {
+    add(option, specs, true, [=](const char* o, const std::string& spec, const FaultSpec& f, const protocol::NodeSpec& node,
+                                 TimedFault& t) {
+      if (node.kind != kind) throw std::invalid_argument(std::string(o) + " " + spec + ": not " + kind_name);
+      const double v = parse_number(o, spec, f.arg);
+      t.what = what + std::to_string(v);
+      t.apply = [v, value](plant::NodeFault& n) { n.*value = v; };
+    });
+  };
+  valued("--pressure-offset", a.pressure_offset, protocol::NodeKind::kValve, "a valve node",
+         "chamber pressures offset by (Pa) ", &plant::NodeFault::pressure_offset_Pa);
+  valued("--gyro-bias", a.gyro_bias, protocol::NodeKind::kImu, "the IMU", "gyro x biased by (rad/s) ",
+         &plant::NodeFault::gyro_bias_x_radps);
+  return out;
+}
+
+// A controller bus-off episode on one bus (virtual bus: the hub's bus-off of every other node).
+struct BusOff {
+  int bus = 0;
+  double t_s = 0.0, duration_s = 0.0;
+  bool on = false;
+  double wall_end_s = -1.0;
+};
+
+std::vector<BusOff> bus_off_faults(const Args& a, const protocol::CanMap& map) {
+  std::vector<BusOff> out;
+  for (const std::string& spec : a.bus_off) {
+    const FaultSpec f = parse_fault_spec("--bus-off", spec, true);
+    BusOff b;
+    b.bus = -1;
+    for (int i = 0; i < static_cast<int>(map.buses.size()); ++i)
+      if (map.buses[i].name == f.name) b.bus = i;
+    if (b.bus < 0) throw std::invalid_argument("--bus-off " + spec + ": no bus '" + f.name + "' in the CAN map");
+    b.t_s = f.t_s;
+    b.duration_s = parse_number("--bus-off", spec, f.arg);
+    if (!(b.duration_s > 0.0)) throw std::invalid_argument("--bus-off " + spec + ": expected a duration > 0 s");
+    if (a.bus.rfind("virtual:", 0) != 0) throw std::invalid_argument("--bus-off needs a virtual bus (--bus virtual:NAME)");
+    out.push_back(b);
+  }
+  return out;
+}
+
+void set_bus_off(can::CanBus& bus, BusOff& b, bool on) {
+  auto* v = dynamic_cast<can::VirtualCanBus*>(&bus);
+  if (!v || v->set_bus_off(on, can::kEveryOtherNode) != can::CanStatus::kOk)
+    std::fprintf(stderr, "strider-plant: warning: bus-off %s not applied by the virtual bus hub\n", on ? "on" : "off");
+  b.on = on;
+  b.wall_end_s = on ? monotonic_s() + b.duration_s : 0.0;
 }
 
 int run(const Args& a) {
@@ -158,30 +291,17 @@ int run(const Args& a) {
   plant::DeviceEmulator emu(map, buses);
   emu.set_cycle_hold(a.clock == "lockstep");
   // Fault injection, at power-on or from a plant time on (NODE@T).
-  struct TimedFault {
-    std::string node;
-    double t_s;
-    bool garbage;
-  };
-  std::vector<TimedFault> timed;
-  for (const bool garbage : {false, true})
-    for (const std::string& spec : garbage ? a.garbage : a.silence) {
-      const auto at = spec.find('@');
-      const std::string node = spec.substr(0, at);
-      double t = 0.0;
-      if (at != std::string::npos) {
-        char* end = nullptr;
-        t = std::strtod(spec.c_str() + at + 1, &end);
-        if (!end || *end || !(t >= 0.0)) throw std::invalid_argument(spec + ": expected NODE@T with T >= 0 s");
-      }
-      if (t <= 0.0) {
-        if (garbage) emu.set_garbage(node, true);
-        else emu.set_silent(node, true);
-      } else {
-        if (map.find_node(node) < 0) throw std::invalid_argument(spec + ": no node '" + node + "' in the CAN map");
-        timed.push_back({node, t, garbage});
-      }
+  std::vector<TimedFault> timed = node_faults(a, map);
+  for (auto it = timed.begin(); it != timed.end();)
+    if (it->t_s <= 0.0) {
+      plant::NodeFault f = emu.fault(it->node);
+      it->apply(f);
+      emu.set_fault(it->node, f);
+      it = timed.erase(it);
+    } else {
+      ++it;
     }
+  std::vector<BusOff> bus_offs = bus_off_faults(a, map);
   std::optional<plant::TruthLog> truth;
   if (!a.truth.empty()) truth.emplace(a.truth, 2);
 
@@ -203,12 +323,18 @@ int run(const Args& a) {
         ++it;
         continue;
       }
-      if (it->garbage) emu.set_garbage(it->node, true);
-      else emu.set_silent(it->node, true);
-      std::fprintf(stderr, "strider-plant: t = %.3f s: %s %s\n", sim.time_s(), it->node.c_str(),
-                   it->garbage ? "sends garbage" : "silenced");
+      plant::NodeFault f = emu.fault(it->node);
+      it->apply(f);
+      emu.set_fault(it->node, f);
+      std::fprintf(stderr, "strider-plant: t = %.3f s: %s: %s\n", sim.time_s(), it->node.c_str(), it->what.c_str());
       it = timed.erase(it);
     }
+    for (BusOff& b : bus_offs)
+      if (!b.on && b.wall_end_s < 0.0 && sim.time_s() + 1e-9 >= b.t_s) {
+        set_bus_off(*owned[b.bus], b, true);
+        std::fprintf(stderr, "strider-plant: t = %.3f s: bus %s: controller bus-off for %.3f s (wall)\n", sim.time_s(),
+                     map.buses[b.bus].name.c_str(), b.duration_s);
+      }
     emu.service(sim.time_s());
     if (truth) truth->write(sim.truth());
     return true;
@@ -219,6 +345,12 @@ int run(const Args& a) {
   clock_gettime(CLOCK_MONOTONIC, &next);
   const double wall0 = monotonic_s();
   while (!g_stop && (a.duration_s <= 0.0 || sim.time_s() < a.duration_s - 1e-9)) {
+    for (BusOff& b : bus_offs)
+      if (b.on && monotonic_s() >= b.wall_end_s) {
+        set_bus_off(*owned[b.bus], b, false);
+        std::fprintf(stderr, "strider-plant: t = %.3f s: bus %s: controller back on the bus\n", sim.time_s(),
+                     map.buses[b.bus].name.c_str());
+      }
     if (lockstep) {
       // One servo period per SYNC, once every bus has seen it: each node answers SYNC k from
       // the sample at t_k, then physics steps to t_k+1 (other traffic is handled as it comes).

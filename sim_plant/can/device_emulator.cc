@@ -64,8 +64,8 @@ void DeviceEmulator::start(double t_s) {
 
 void DeviceEmulator::send(int node, can::CanFrame& f) {
   Node& n = nodes_[node];
-  if (n.silent) return;
-  if (n.garbage) {
+  if (n.fault.silent) return;
+  if (n.fault.garbage == GarbageKind::kRandom) {
     for (unsigned k = 0; k < f.raw.len; ++k) {
       garbage_state_ = garbage_state_ * 1664525u + 1013904223u;  // LCG: deterministic garbage
       f.raw.data[k] = static_cast<uint8_t>(garbage_state_ >> 24);
@@ -121,7 +121,10 @@ void DeviceEmulator::handle(int bus, const can::CanFrame& f, double t_s, int& sy
         case NmtCommandCode::kEnterPreOperational: n.nmt = NmtState::kPreOperational; break;
         case NmtCommandCode::kResetNode:
         case NmtCommandCode::kResetCommunication: {
-          n = Node{NmtState::kBootUp, 0, false, n.silent, n.garbage, n.plant_index, 0.0};
+          Node fresh;
+          fresh.fault = n.fault;
+          fresh.plant_index = n.plant_index;
+          n = fresh;
           can::CanFrame hb;
           if (protocol::encode(protocol::HeartbeatMsg{NmtState::kBootUp}, map_.nodes[i].node_id, hb) ==
               protocol::CodecError::kOk)
@@ -184,16 +187,25 @@ uint16_t DeviceEmulator::status_word(const Node& n) const {
 }
 
 void DeviceEmulator::on_sync(int bus, uint8_t counter) {
-  const SensorReadings& s = sensors_;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const auto& spec = map_.nodes[i];
     Node& n = nodes_[i];
     if (spec.bus != bus || n.nmt != NmtState::kOperational) continue;
+    // A stuck node repeats the readings of its fault's onset (its counter still advances).
+    if (n.fault.stuck && !n.held_valid) {
+      n.held = sensors_;
+      n.held_spool = n.plant_index >= 0 && spec.kind == protocol::NodeKind::kValve ? spool_measured_[n.plant_index] : 0.0;
+      n.held_valid = true;
+    }
+    if (!n.fault.stuck) n.held_valid = false;
+    const SensorReadings& s = n.fault.stuck ? n.held : sensors_;
     can::CanFrame f;
     protocol::CodecError e = protocol::CodecError::kNotFinite;
     if (spec.kind == protocol::NodeKind::kValve) {
       const int j = n.plant_index;
-      protocol::ValveFeedback m{s.q_rad[j], s.qd_rad_s[j], s.p_A_Pa[j], s.p_B_Pa[j], spool_measured_[j], status_word(n), counter};
+      const double dp = n.fault.pressure_offset_Pa;
+      const double spool = n.fault.stuck ? n.held_spool : spool_measured_[j];
+      protocol::ValveFeedback m{s.q_rad[j], s.qd_rad_s[j], s.p_A_Pa[j] + dp, s.p_B_Pa[j] + dp, spool, status_word(n), counter};
       e = protocol::encode(m, spec.node_id, f);
     } else if (spec.kind == protocol::NodeKind::kFootMotor) {
       const int j = n.plant_index;
@@ -203,7 +215,7 @@ void DeviceEmulator::on_sync(int bus, uint8_t counter) {
       protocol::ImuFeedback m;
       m.q_WI_wxyz = {s.quat_WB.w(), s.quat_WB.x(), s.quat_WB.y(), s.quat_WB.z()};
       for (int k = 0; k < 3; ++k) {
-        m.w_WI_I_radps[k] = s.gyro_B_radps[k];
+        m.w_WI_I_radps[k] = s.gyro_B_radps[k] + (k == 0 ? n.fault.gyro_bias_x_radps : 0.0);
         m.a_I_mps2[k] = s.f_B_mps2[k];
       }
       m.status_word = status_word(n);
@@ -211,8 +223,30 @@ void DeviceEmulator::on_sync(int bus, uint8_t counter) {
       e = protocol::encode(m, spec.node_id, f);
     }
     // kOutOfRange: saturated but valid; kNotFinite: do not send.
-    if (e == protocol::CodecError::kOk || e == protocol::CodecError::kOutOfRange) send(static_cast<int>(i), f);
+    if (e == protocol::CodecError::kOk || e == protocol::CodecError::kOutOfRange) send_feedback(static_cast<int>(i), f, counter);
   }
+}
+
+// A TPDO1 through the node's feedback faults: garbage kinds that keep the frame's shape, then
+// a one-cycle delay (this cycle's frame waits for the next SYNC; the one held goes now).
+void DeviceEmulator::send_feedback(int node, can::CanFrame& f, uint8_t counter) {
+  Node& n = nodes_[node];
+  const auto kind = map_.nodes[node].kind;
+  const protocol::FrameKind fk = kind == protocol::NodeKind::kValve       ? protocol::FrameKind::kValveFeedback
+                                 : kind == protocol::NodeKind::kFootMotor ? protocol::FrameKind::kFootFeedback
+                                                                          : protocol::FrameKind::kImuFeedback;
+  if (n.fault.garbage != GarbageKind::kFrozenCounter) n.last_counter = counter;
+  if (n.fault.garbage != GarbageKind::kNone && n.fault.garbage != GarbageKind::kRandom)
+    corrupt_feedback(n.fault.garbage, protocol::frame_spec(fk), n.last_counter, f);
+  if (n.fault.delayed) {
+    std::swap(f, n.pending);
+    const bool had = n.has_pending;
+    n.has_pending = true;
+    if (!had) return;
+  } else if (n.has_pending) {
+    n.has_pending = false;  // the fault ended: the late frame is dropped
+  }
+  send(node, f);
 }
 
 void DeviceEmulator::service(double t_s) {
@@ -254,15 +288,27 @@ void DeviceEmulator::update_commands() {
 }
 
 void DeviceEmulator::set_silent(const std::string& node, bool on) {
-  const int i = map_.find_node(node);
-  if (i < 0) throw std::runtime_error("DeviceEmulator: no node '" + node + "'");
-  nodes_[i].silent = on;
+  NodeFault f = fault(node);
+  f.silent = on;
+  set_fault(node, f);
 }
 
 void DeviceEmulator::set_garbage(const std::string& node, bool on) {
+  NodeFault f = fault(node);
+  f.garbage = on ? GarbageKind::kRandom : GarbageKind::kNone;
+  set_fault(node, f);
+}
+
+void DeviceEmulator::set_fault(const std::string& node, const NodeFault& fault) {
   const int i = map_.find_node(node);
   if (i < 0) throw std::runtime_error("DeviceEmulator: no node '" + node + "'");
-  nodes_[i].garbage = on;
+  nodes_[i].fault = fault;
+}
+
+const NodeFault& DeviceEmulator::fault(const std::string& node) const {
+  const int i = map_.find_node(node);
+  if (i < 0) throw std::runtime_error("DeviceEmulator: no node '" + node + "'");
+  return nodes_[i].fault;
 }
 
 }  // namespace strider::plant

@@ -9,7 +9,9 @@
 //    only when operational and the control word is kCtlActive (DEVICE MODE ACTIVE);
 //    otherwise HOLD / disabled -> spool 0.
 //  - On SYNC each operational node sends its TPDO1 (feedback) from the plant's sensors.
-//  - Fault tests: a node can be silenced or made to send garbage payloads.
+//  - Fault tests (node_fault.h): a node can be silenced, send garbage (random, wrong DLC,
+//    out-of-range field, frozen counter), freeze its values, answer late, offset its
+//    pressures or (the IMU) bias its rate gyro.
 // poll()/on_sync() are allocation-free after construction.
 #include <array>
 #include <vector>
@@ -17,6 +19,7 @@
 #include "drivers/can/can_bus.h"
 #include "drivers/protocol/can_map.h"
 #include "drivers/protocol/messages.h"
+#include "sim_plant/can/node_fault.h"
 #include "sim_plant/plant/plant_types.h"
 
 namespace strider::plant {
@@ -63,6 +66,9 @@ class DeviceEmulator {
   /// Fault injection: node (by name) silent, or sending random payloads in its frames.
   void set_silent(const std::string& node, bool on);
   void set_garbage(const std::string& node, bool on);
+  /// Fault injection: replaces node's fault (throws naming the node if the map has none).
+  void set_fault(const std::string& node, const NodeFault& fault);
+  const NodeFault& fault(const std::string& node) const;
 
   /// Feed the sensor readings and the valves' spool positions (LVDT, normalised) the next
   /// SYNC answers with (call after each plant step).
@@ -80,14 +86,22 @@ class DeviceEmulator {
     protocol::NmtState nmt = protocol::NmtState::kBootUp;
     uint16_t control_word = 0;
     bool heartbeat_lost = false;
-    bool silent = false;
-    bool garbage = false;
+    NodeFault fault;
     int plant_index = -1;   ///< hydraulic joint, ankle index, or -1 (IMU)
     double spool = 0.0;     ///< latest valve set-point / motor torque
+    // Fault state: the readings a stuck node repeats, the counter a frozen one repeats, the
+    // TPDO1 a delayed one has not sent yet.
+    bool held_valid = false;
+    SensorReadings held{};
+    double held_spool = 0.0;
+    uint8_t last_counter = 0;
+    bool has_pending = false;
+    can::CanFrame pending{};
   };
   void handle(int bus, const can::CanFrame& f, double t_s, int& syncs, int sync_bus);
   void on_sync(int bus, uint8_t counter);
   void send(int node, can::CanFrame& f);
+  void send_feedback(int node, can::CanFrame& f, uint8_t counter);
   void update_commands();
   uint16_t status_word(const Node& n) const;
 

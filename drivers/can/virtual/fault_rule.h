@@ -18,6 +18,9 @@ struct VirtualFaultRule {
   bool silent = false;     ///< matching frames are never transmitted (node silenced)
 };
 
+/// set_bus_off target: every node of the bus except the caller (fault tests).
+inline constexpr int32_t kEveryOtherNode = -1;
+
 /// Number of rule slots in the hub.
 inline constexpr int kVirtualFaultRules = 8;
 

@@ -193,6 +193,11 @@ void Hub::handle(int n, const wire::Msg& m) {
       if (m.slot >= 0 && m.slot < kVirtualFaultRules) rules_[m.slot] = m.rule;
       break;
     case wire::Type::kSetBusOff: {
+      if (m.target_pid == kEveryOtherNode) {  // fault tests: the rest of the bus (e.g. the controller)
+        for (int i = 0; i < kMaxNodes; ++i)
+          if (i != n && nodes_[i].fd >= 0) set_bus_off(i, m.on != 0);
+        break;
+      }
       const int target = m.target_pid == 0 ? n : find_pid(m.target_pid);
       if (target >= 0) set_bus_off(target, m.on != 0);
       break;

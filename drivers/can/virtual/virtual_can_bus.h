@@ -42,7 +42,7 @@ class VirtualCanBus final : public CanBus {
   CanStatus set_fault_rule(int slot, const VirtualFaultRule& rule);
   /// Sets bitrate / dbitrate / txqueue / seed on the hub (negative values unchanged).
   CanStatus set_bus_settings(const wire::BusSettings& settings);
-  /// Puts node `pid` (0: this node) into or out of bus-off.
+  /// Puts node `pid` (0: this node, kEveryOtherNode: every node but this one) into or out of bus-off.
   CanStatus set_bus_off(bool on, pid_t pid = 0);
   /// Process id of the hub serving this bus (0 if disconnected).
   pid_t hub_pid() const { return hub_pid_; }
