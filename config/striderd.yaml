@@ -56,6 +56,9 @@ safety:
   joint_limit_margin_rad: 0.05   # rad past a URDF joint limit before a fault
   mpc_fail_ticks: 5              # consecutive failed MPC solves tolerated (50 ms on the last good plan)
   thoc_fail_ticks: 10            # consecutive failed THOC solves tolerated (20 ms)
+  pressure_margin_Pa: 2.0e6      # Pa, chamber pressure above supply (robot YAML) or below return by more: a fault
+  stuck_false_alarm_h: 1000.0    # h between false stuck-pressure alarms: sizes the repeat count (6 samples
+                                 # with the robot YAML's 20 kPa noise on 6.1 kPa steps; docs/safety.md)
   stand_up_s: 0.05               # s, double support after the controller starts (estimator settling), then
                                  # stepping in place: the controller's walk_start_s (docs/controller.md)
 

@@ -51,8 +51,14 @@ struct DaemonConfig {
   double joint_limit_margin_rad = 0.05; ///< safety.joint_limit_margin_rad, rad: fault this far past a URDF limit
   int mpc_fail_ticks = 5;               ///< safety.mpc_fail_ticks: consecutive failed MPC solves tolerated (last good plan used)
   int thoc_fail_ticks = 10;             ///< safety.thoc_fail_ticks: consecutive failed THOC solves tolerated
+  double pressure_margin_Pa = 2.0e6;    ///< safety.pressure_margin_Pa (optional), Pa: chamber pressure beyond [return, supply]
+  double stuck_false_alarm_h = 1000.0;  ///< safety.stuck_false_alarm_h (optional), h: sizes the stuck-pressure check
   double stand_up_s = 0.05;             ///< safety.stand_up_s, s: double support after the controller starts (estimator
                                         ///< settling) before stepping in place: the controller's walk_start_s
+
+  // test_hooks (optional section; fault tests only, the daemon warns loudly when one is set):
+  double inject_mpc_failure_from_s = -1.0;   ///< test_hooks.inject_mpc_failure_from_s: every MPC solve from this daemon time fails
+  double inject_thoc_failure_from_s = -1.0;  ///< test_hooks.inject_thoc_failure_from_s: every THOC solve from then fails
 
   // command: accepted operator range.
   double max_vx_mps = 3.0;    ///< command.max_vx_mps, m/s

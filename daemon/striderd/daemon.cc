@@ -77,6 +77,8 @@ Daemon::Daemon(const DaemonConfig& config, const DaemonOptions& options)
   ss.joint_limit_margin_rad = config_.joint_limit_margin_rad;
   ss.mpc_fail_ticks = config_.mpc_fail_ticks;
   ss.thoc_fail_ticks = config_.thoc_fail_ticks;
+  ss.pressure_margin_Pa = config_.pressure_margin_Pa;
+  ss.stuck_false_alarm_h = config_.stuck_false_alarm_h;
   ss.deadman_s = config_.deadman_s;
   ss.stand_up_s = config_.stand_up_s;
   servo_ = std::make_unique<ServoLoop>(
@@ -84,7 +86,12 @@ Daemon::Daemon(const DaemonConfig& config, const DaemonOptions& options)
       ServoLinks{thoc_job_, mpc_job_, thoc_result_, snapshot_, thoc_release_, mpc_release_, thoc_done_, commands_,
                  faults_, log_, servo_stats_, stop_});
   RateLoopTiming rt{config_.servo_period_s, config_.thoc_divider, config_.mpc_divider, lockstep,
-                    4.0 * config_.lockstep_reply_timeout_s};
+                    4.0 * config_.lockstep_reply_timeout_s, config_.inject_mpc_failure_from_s,
+                    config_.inject_thoc_failure_from_s};
+  if (config_.inject_mpc_failure_from_s >= 0.0 || config_.inject_thoc_failure_from_s >= 0.0)
+    std::fprintf(stderr, "striderd: WARNING: test hook active (%s test_hooks): MPC solves fail from t = %g s, THOC from %g s "
+                 "(-1: never). Fault tests only, never on the robot.\n",
+                 config_.source.c_str(), config_.inject_mpc_failure_from_s, config_.inject_thoc_failure_from_s);
   thoc_ = std::make_unique<ThocLoop>(model_, cs_, rt,
                                      ThocLoop::Links{thoc_job_, mpc_result_, thoc_result_, thoc_release_,
                                                      thoc_done_, mpc_done_, thoc_stats_, plan_age_us_, stop_});

@@ -81,8 +81,10 @@ void ThocLoop::step(const ThocJob& job) {
   if (plan_tick_ < 0) return;
   const controller::MpcPlan& plan = plan_;
 
-  const controller::TorqueCommand& tau =
-      wbc_.update(job.est, plan, job.cmd, timing_.period_s * timing_.thoc_divider);
+  const bool inject = timing_.inject_thoc_failure_from_s >= 0.0 && job.est.t_s >= timing_.inject_thoc_failure_from_s - 1e-9;
+  if (!inject) last_good_ = wbc_.update(job.est, plan, job.cmd, timing_.period_s * timing_.thoc_divider);
+  else last_good_.thoc_status = static_cast<std::uint8_t>(thoc::ThocStatus::kSolverFailed);  // WbcStage keeps the last torques
+  const controller::TorqueCommand& tau = last_good_;
   ThocResult& r = links_.result.back();
   r.tick = job.tick;
   r.torque = tau;
@@ -108,7 +110,14 @@ void MpcLoop::run() {
     if (job.reset) planner_.reset(job.est);
     MpcResult& r = links_.result.back();
     r.tick = job.tick;
-    r.plan = planner_.update(job.est, job.gait, job.cmd);
+    const bool inject = timing_.inject_mpc_failure_from_s >= 0.0 && job.est.t_s >= timing_.inject_mpc_failure_from_s - 1e-9;
+    if (!inject) {
+      last_good_ = planner_.update(job.est, job.gait, job.cmd);
+    } else {  // as SrbMpc on a QP failure: the last good wrenches, status failed
+      last_good_.mpc_status = static_cast<std::uint8_t>(mpc::MpcStatus::kQpFailed);
+      last_good_.valid = false;
+    }
+    r.plan = last_good_;
     r.compute_us = 1e-3 * static_cast<double>(monotonic_ns() - woke);
     links_.result.publish();
   });

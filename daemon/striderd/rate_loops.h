@@ -24,6 +24,10 @@ struct RateLoopTiming {
   int mpc_divider = 10;
   bool lockstep = false;
   double lockstep_wait_s = 2.0;  ///< bound of a lockstep wait (then go on with what is there)
+  // Test hooks (striderd.yaml test_hooks): from this daemon time on (>= 0) every solve is
+  // reported failed and the last good result is republished, as the solvers do on a failure.
+  double inject_mpc_failure_from_s = -1.0;
+  double inject_thoc_failure_from_s = -1.0;
 };
 
 class ThocLoop {
@@ -52,6 +56,7 @@ class ThocLoop {
   std::int64_t reset_tick_ = -1;
   controller::MpcPlan plan_;           ///< the plan in use
   std::int64_t plan_tick_ = -1;        ///< its release tick (-1: none since the reset)
+  controller::TorqueCommand last_good_;  ///< test hook: what a failed solve keeps
 };
 
 class MpcLoop {
@@ -71,6 +76,7 @@ class MpcLoop {
   controller::PlannerStage planner_;
   RateLoopTiming timing_;
   Links links_;
+  controller::MpcPlan last_good_;      ///< test hook: what a failed solve keeps
 };
 
 }  // namespace strider::daemon

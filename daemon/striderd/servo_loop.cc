@@ -7,6 +7,8 @@
 #include "daemon/rt/monotonic_clock.h"
 #include "daemon/rt/thread_scheduling.h"
 #include "drivers/protocol/cia408.h"
+#include "drivers/protocol/codecs.h"
+#include "drivers/protocol/frame_table.h"
 
 namespace strider::daemon {
 namespace {
@@ -19,6 +21,13 @@ std::int64_t release_before(std::int64_t k, std::int64_t first, int div) {
   return first + ((k - 1 - first) / div) * div;
 }
 
+// The chamber pressures' step on the wire (the VALVE_FB p_A field's scale).
+double pressure_lsb_Pa() {
+  for (const protocol::FieldSpec& f : protocol::frame_spec(protocol::FrameKind::kValveFeedback).fields)
+    if (std::string_view(f.name) == "p_A") return f.scale;
+  return 0.0;
+}
+
 }  // namespace
 
 ServoLoop::ServoLoop(const model::Model& model, const robot::RobotConfig& robot,
@@ -28,7 +37,14 @@ ServoLoop::ServoLoop(const model::Model& model, const robot::RobotConfig& robot,
       servo_(robot, cs), supervisor_(SupervisorSettings{settings.stand_up_s, settings.deadman_s, settings.boot_timeout_s,
                                                         cs.height_m},
                                      links.faults),
+      pressure_check_(robot, PressureCheckSettings{settings.pressure_margin_Pa, settings.stuck_false_alarm_h,
+                                                   pressure_lsb_Pa()}),
       initial_gait_(cs.gait), expect_(bus.nodes().size(), true), emcy_seen_(bus.nodes().size(), 0) {
+  joint_node_.fill(-1);
+  for (int i = 0; i < static_cast<int>(bus.map().nodes.size()); ++i)
+    if (bus.map().nodes[i].kind == protocol::NodeKind::kValve)
+      for (int j = 0; j < robot::kNumHydraulicJoints; ++j)
+        if (robot::kHydraulicJointNames[j] == bus.map().nodes[i].name) joint_node_[j] = i;
   damping_torque_.valid = true;
   damping_torque_.stance = {true, true};
 }
@@ -155,7 +171,11 @@ void ServoLoop::check_health(double t_s, drivers::NodeHealth const* nodes, Healt
   const std::size_t n = bus_.nodes().size();
   for (std::size_t i = 0; i < n; ++i) {
     const drivers::NodeHealth& nh = nodes[i];
-    if (nh.missed_cycles >= settings_.node_silent_periods && h.silent_node < 0) h.silent_node = static_cast<int>(i);
+    if (nh.missed_cycles >= settings_.node_silent_periods && h.silent_node < 0) {
+      h.silent_node = static_cast<int>(i);
+      // Garbage, a frozen counter or a late frame: the node sends, but nothing it sent was valid.
+      if (nh.last_reject_cycle > nh.last_feedback_cycle) h.silent_reason = protocol::to_string(nh.last_feedback_reject);
+    }
     if (nh.last_heartbeat_s >= 0.0 && t_s - nh.last_heartbeat_s > settings_.node_heartbeat_timeout_s &&
         h.heartbeat_lost_node < 0)
       h.heartbeat_lost_node = static_cast<int>(i);
@@ -173,14 +193,32 @@ void ServoLoop::check_health(double t_s, drivers::NodeHealth const* nodes, Healt
           s.q_rad[j] <= l.upper_rad + settings_.joint_limit_margin_rad))
       h.joint_past_limit = j;
   }
-  for (int b = 0; b < static_cast<int>(bus_.map().buses.size()); ++b)
-    if (bus_.bus_status(b).state == can::BusState::kBusOff && h.bus_off < 0) h.bus_off = b;
+  // Bus-off now, or an episode that began and ended within one collect (the bus counts
+  // transitions): either is a bus-off in this tick.
+  for (int b = 0; b < static_cast<int>(bus_.map().buses.size()) && b < static_cast<int>(bus_off_seen_.size()); ++b) {
+    const can::CanBusStatus st = bus_.bus_status(b);
+    if ((st.state == can::BusState::kBusOff || st.counters.bus_off_events != bus_off_seen_[b]) && h.bus_off < 0) h.bus_off = b;
+    bus_off_seen_[b] = st.counters.bus_off_events;
+  }
   // A full TX queue is a condition while frames were dropped in the last 100 ticks (one
   // event per episode, not one per dropped frame).
   const std::uint64_t tx_full = bus_.counters().tx_no_buffer;
   if (tx_full != tx_full_seen_) last_tx_drop_tick_ = tick_;
   tx_full_seen_ = tx_full;
   h.tx_queue_full = last_tx_drop_tick_ >= 0 && tick_ - last_tx_drop_tick_ < 100;
+  // Chamber pressures: stuck or out of range (only samples of this cycle count as fresh).
+  std::array<bool, robot::kNumHydraulicJoints> fresh{};
+  for (int j = 0; j < robot::kNumHydraulicJoints; ++j)
+    fresh[j] = joint_node_[j] >= 0 && nodes[joint_node_[j]].last_feedback_cycle == tick_;
+  const PressureFinding& p = pressure_check_.update(s, fresh);
+  h.stuck_sensor_joint = p.stuck_joint;
+  h.pressure_joint = p.out_of_range_joint;
+  h.pressure_Pa = p.out_of_range_Pa;
+  // A set-point the controller computed as NaN / inf (sent as 0 by RobotBus) within 100 ticks.
+  const std::uint64_t nonfinite = bus_.counters().nonfinite_commands;
+  if (nonfinite != nonfinite_seen_) last_nonfinite_tick_ = tick_;
+  nonfinite_seen_ = nonfinite;
+  h.command_not_finite = last_nonfinite_tick_ >= 0 && tick_ - last_nonfinite_tick_ < 100;
   h.mpc_failed = mpc_failures_ > settings_.mpc_fail_ticks;
   h.thoc_failed = thoc_failures_ > settings_.thoc_fail_ticks;
 }

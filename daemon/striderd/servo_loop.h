@@ -26,6 +26,7 @@
 #include "daemon/striderd/exchange.h"
 #include "daemon/striderd/log_record.h"
 #include "daemon/striderd/thread_stats.h"
+#include "daemon/supervisor/sensor_plausibility.h"
 #include "daemon/supervisor/supervisor.h"
 #include "drivers/robot/robot_bus.h"
 
@@ -48,6 +49,8 @@ struct ServoLoopSettings {
   double joint_limit_margin_rad = 0.05;
   int mpc_fail_ticks = 5;
   int thoc_fail_ticks = 10;
+  double pressure_margin_Pa = 2.0e6;    ///< chamber pressure beyond [return, supply] by this: a fault
+  double stuck_false_alarm_h = 1000.0;  ///< stuck-pressure check sized for this false-alarm interval
   double stand_up_s = 0.05;             ///< supervisor stand-up (estimator settling) before walking
   double deadman_s = 0.5;              ///< walking stops without a fresh operator command for this long
   double damping_Nm_s_rad = 150.0;      ///< damping law: tau = -D qd through the torque servo
@@ -82,6 +85,8 @@ class ServoLoop {
 
   std::int64_t ticks() const { return tick_; }
   const Supervisor& supervisor() const { return supervisor_; }
+  /// Identical samples that make a stuck pressure sensor (0: check off).
+  int stuck_samples() const { return pressure_check_.stuck_samples(); }
   std::uint64_t log_records_lost() const { return log_lost_; }
 
  private:
@@ -101,6 +106,8 @@ class ServoLoop {
   controller::EstimationStage estimation_;
   controller::ServoStage servo_;
   Supervisor supervisor_;
+  PressurePlausibility pressure_check_;
+  std::array<int, robot::kNumHydraulicJoints> joint_node_{};  ///< hydraulic joint -> CAN-map node
   gait::GaitScheduler initial_gait_;
   controller::TorqueCommand damping_torque_;
   controller::ActuatorCommand act_;
@@ -117,6 +124,9 @@ class ServoLoop {
   std::int64_t last_mpc_status_tick_ = -1, last_thoc_status_tick_ = -1;
   std::uint64_t tx_full_seen_ = 0;
   std::int64_t last_tx_drop_tick_ = -1;
+  std::array<std::uint64_t, 8> bus_off_seen_{};  ///< per bus, bus-off transitions seen
+  std::uint64_t nonfinite_seen_ = 0;
+  std::int64_t last_nonfinite_tick_ = -1;
   std::uint64_t log_lost_ = 0;
   std::uint64_t cmd_applied_ = 0;
 };

@@ -21,6 +21,9 @@ const char* to_string(FaultCode c) {
     case FaultCode::kOperatorDamp: return "operator_damp";
     case FaultCode::kOperatorEstop: return "operator_estop";
     case FaultCode::kStateChange: return "state";
+    case FaultCode::kSensorStuck: return "sensor_stuck";
+    case FaultCode::kPressureImplausible: return "pressure_implausible";
+    case FaultCode::kCommandNotFinite: return "command_not_finite";
   }
   return "unknown";
 }

@@ -25,6 +25,9 @@ enum class FaultCode : std::uint16_t {
   kOperatorDamp = 14,        ///< the operator asked for damping
   kOperatorEstop = 15,       ///< the operator's emergency stop
   kStateChange = 17,         ///< not a fault: the supervisor changed state (text "walk -> damp")
+  kSensorStuck = 18,         ///< a joint's chamber pressures bit-identical for N fresh samples (sensor_plausibility.h)
+  kPressureImplausible = 19, ///< a chamber pressure beyond [return, supply] by safety.pressure_margin_Pa
+  kCommandNotFinite = 20,    ///< the controller computed a NaN / inf set-point (RobotBus sent 0 instead)
 };
 const char* to_string(FaultCode c);
 

@@ -81,7 +81,16 @@ const SupervisorOutput& Supervisor::update(double t_s, const HealthReport& h, co
   const bool nodes_up = out_.state != SupervisorState::kInit && out_.state != SupervisorState::kWaitNodes;
   const bool controlled = out_.state == SupervisorState::kStandUp || out_.state == SupervisorState::kStand ||
                           out_.state == SupervisorState::kWalk;
-  condition(t_s, FaultCode::kNodeSilent, nodes_up && h.silent_node >= 0, h.silent_node, "node stopped sending TPDO1");
+  // Texts with details are formatted only on an edge (not every tick).
+  const auto edge = [&](FaultCode c, bool on) { return on != (((out_.active_faults >> static_cast<unsigned>(c)) & 1u) != 0); };
+  if (edge(FaultCode::kNodeSilent, nodes_up && h.silent_node >= 0)) {
+    char silent[96];
+    if (h.silent_node >= 0 && h.silent_reason[0] != '\0')
+      std::snprintf(silent, sizeof silent, "node sends no valid TPDO1 (last frame refused: %s)", h.silent_reason);
+    else
+      std::snprintf(silent, sizeof silent, "node stopped sending TPDO1");
+    condition(t_s, FaultCode::kNodeSilent, nodes_up && h.silent_node >= 0, h.silent_node, silent);
+  }
   condition(t_s, FaultCode::kNodeHeartbeatLost, nodes_up && h.heartbeat_lost_node >= 0, h.heartbeat_lost_node,
             "node heartbeat lost");
   condition(t_s, FaultCode::kImuStale, nodes_up && h.imu_stale, -1, "IMU sample too old");
@@ -92,6 +101,18 @@ const SupervisorOutput& Supervisor::update(double t_s, const HealthReport& h, co
   condition(t_s, FaultCode::kMpcFailed, controlled && h.mpc_failed, -1, "MPC solve failing");
   condition(t_s, FaultCode::kThocFailed, controlled && h.thoc_failed, -1, "THOC solve failing");
   condition(t_s, FaultCode::kBusOff, h.bus_off >= 0, h.bus_off, "CAN bus off");
+  condition(t_s, FaultCode::kSensorStuck, nodes_up && h.stuck_sensor_joint >= 0, h.stuck_sensor_joint,
+            "chamber pressures frozen (bit-identical samples)");
+  if (edge(FaultCode::kPressureImplausible, nodes_up && h.pressure_joint >= 0)) {
+    char text[96];
+    if (h.pressure_joint >= 0)
+      std::snprintf(text, sizeof text, "chamber pressure %.2f MPa outside [return, supply] +- margin", 1e-6 * h.pressure_Pa);
+    else
+      std::snprintf(text, sizeof text, "chamber pressure");
+    condition(t_s, FaultCode::kPressureImplausible, nodes_up && h.pressure_joint >= 0, h.pressure_joint, text);
+  }
+  condition(t_s, FaultCode::kCommandNotFinite, nodes_up && h.command_not_finite, -1,
+            "actuator command not finite: sent as 0 (valve centred)");
   if (h.emcy_node >= 0) event(t_s, FaultCode::kNodeEmcy, true, h.emcy_node, "node EMCY");
   condition(t_s, FaultCode::kTxQueueFull, h.tx_queue_full, -1, "CAN TX queue full, frames dropped");
   // Faults that force damping (a TX-queue drop or an EMCY is reported, not acted on by itself).
@@ -100,7 +121,9 @@ const SupervisorOutput& Supervisor::update(double t_s, const HealthReport& h, co
       (1u << static_cast<unsigned>(FaultCode::kImuStale)) |
       (1u << static_cast<unsigned>(FaultCode::kEstimatorImplausible)) |
       (1u << static_cast<unsigned>(FaultCode::kJointLimit)) | (1u << static_cast<unsigned>(FaultCode::kMpcFailed)) |
-      (1u << static_cast<unsigned>(FaultCode::kThocFailed)) | (1u << static_cast<unsigned>(FaultCode::kBusOff));
+      (1u << static_cast<unsigned>(FaultCode::kThocFailed)) | (1u << static_cast<unsigned>(FaultCode::kBusOff)) |
+      (1u << static_cast<unsigned>(FaultCode::kSensorStuck)) | (1u << static_cast<unsigned>(FaultCode::kPressureImplausible)) |
+      (1u << static_cast<unsigned>(FaultCode::kCommandNotFinite));
   const bool faulted = (out_.active_faults & kDampingFaults) != 0;
 
   switch (out_.state) {

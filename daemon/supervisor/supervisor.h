@@ -35,6 +35,7 @@ struct HealthReport {
   bool nodes_booted = false;       ///< boot-up seen from every node since the last reset
   bool feedback_complete = false;  ///< every node answered this cycle's SYNC
   int silent_node = -1;            ///< a node past safety.node_silent_periods
+  const char* silent_reason = "";  ///< why its last frame was refused ("" if it sent none), static text
   int heartbeat_lost_node = -1;
   int emcy_node = -1;              ///< a node that sent an EMCY error (not "error reset") this tick
   bool imu_stale = false;
@@ -44,6 +45,10 @@ struct HealthReport {
   bool thoc_failed = false;
   int bus_off = -1;                ///< bus index
   bool tx_queue_full = false;      ///< sends were refused for a full TX queue within the last 100 ms
+  int stuck_sensor_joint = -1;     ///< chamber pressures frozen (sensor_plausibility.h)
+  int pressure_joint = -1;         ///< chamber pressure out of range
+  double pressure_Pa = 0.0;        ///< that reading
+  bool command_not_finite = false; ///< a NaN / inf set-point was sent as 0 within the last 100 ms
 };
 
 /// What the servo loop does this tick.

@@ -3,6 +3,7 @@
 #include <poll.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -199,6 +200,8 @@ void RobotBus::on_feedback(int node, const can::CanFrame& f) {
       e = h.last_feedback_cycle == cycle_ ? CodecError::kRepeatedCounter : CodecError::kStaleCounter;
     if (counters_.rejected.count(e) == CodecError::kOk) return true;
     ++h.rejected_frames;
+    h.last_feedback_reject = e;
+    h.last_reject_cycle = cycle_;
     return false;
   };
   if (spec.kind == NodeKind::kValve) {
@@ -233,15 +236,21 @@ void RobotBus::on_feedback(int node, const can::CanFrame& f) {
 
 void RobotBus::send_commands(const controller::ActuatorCommand& a, std::uint16_t valve_control,
                              std::uint16_t foot_control) {
+  // Not finite -> 0 (counted); the encoder saturates the rest to the field ranges.
+  const auto finite_or_zero = [this](double v) {
+    if (std::isfinite(v)) return v;
+    ++counters_.nonfinite_commands;
+    return 0.0;
+  };
   for (std::size_t l = 0; l < map_.legs.size(); ++l) {
     protocol::LegCommand m;
     for (int s = 0; s < protocol::kValvesPerLeg; ++s) {
       const int j = leg_joints_[l][s];
-      m.valve[s].spool_setpoint = a.spool[j];
-      m.valve[s].tau_des_Nm = a.tau_des_Nm[j];
+      m.valve[s].spool_setpoint = std::clamp(finite_or_zero(a.spool[j]), -1.0, 1.0);
+      m.valve[s].tau_des_Nm = finite_or_zero(a.tau_des_Nm[j]);
       m.valve[s].control_word = valve_control;
     }
-    m.foot.tau_cmd_Nm = a.ankle_tau_Nm[leg_ankle_[l]];
+    m.foot.tau_cmd_Nm = finite_or_zero(a.ankle_tau_Nm[leg_ankle_[l]]);
     m.foot.control_word = foot_control;
     m.counter = sync_counter_;
     can::CanFrame f;

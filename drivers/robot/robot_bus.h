@@ -41,6 +41,8 @@ struct NodeHealth {
   std::uint16_t status_word = 0;   ///< CiA 408 status word of its last TPDO1
   std::uint64_t feedback_frames = 0;      ///< accepted TPDO1s
   std::uint64_t rejected_frames = 0;      ///< its frames the codecs rejected (any reason)
+  protocol::CodecError last_feedback_reject = protocol::CodecError::kOk;  ///< why its last refused TPDO1 was refused
+  std::int64_t last_reject_cycle = -1;    ///< cycle of that refusal
   std::uint64_t emcy_count = 0;
   protocol::EmcyMsg last_emcy{};
   double last_emcy_s = -1.0;
@@ -53,7 +55,8 @@ struct RobotBusCounters {
   std::uint64_t unknown_frames = 0;        ///< COB-IDs no node of the map uses
   std::uint64_t tx_no_buffer = 0;          ///< sends refused for a full TX queue (ENOBUFS / EAGAIN)
   std::uint64_t tx_errors = 0;             ///< other send failures (bus-off, disconnected, ...)
-  std::uint64_t encode_errors = 0;         ///< leg commands not sent (NaN) or saturated
+  std::uint64_t encode_errors = 0;         ///< leg command fields saturated to their range or replaced (not finite)
+  std::uint64_t nonfinite_commands = 0;    ///< spool / torque set-points that were NaN or inf (sent as 0)
   protocol::CodecErrorCounts rejected;     ///< by reason, over all nodes
 };
 
@@ -80,6 +83,8 @@ class RobotBus {
 
   /// Encode and send both leg commands: spool set-points, desired torques and foot torques
   /// of `a`, with the given CiA 408 control words, answering the current cycle's counter.
+  /// Whatever `a` holds, no spool set-point outside [-1, 1] reaches the bus: values beyond
+  /// are saturated, NaN / inf are sent as 0 (spool centred, no torque) and counted.
   void send_commands(const controller::ActuatorCommand& a, std::uint16_t valve_control,
                      std::uint16_t foot_control);
 

@@ -99,7 +99,7 @@ TEST(DaemonConfig, DescribePrintsOneLinePerKey) {
   EXPECT_NE(text.find("robot: " + normal("config/robot/strider.yaml") + "\n"), std::string::npos) << text;
   // Every "key: value" line of the file (not the section headers) has its line, plus source.
   const std::string file = read_text(kShipped);
-  const std::regex leaf(R"(^\s*[a-z_]+: *[^#\s])", std::regex::multiline);
+  const std::regex leaf(R"(^\s*[a-zA-Z_]+: *[^#\s])", std::regex::multiline);  // keys may end in a unit (_Pa)
   const auto leaves = std::distance(std::sregex_iterator(file.begin(), file.end(), leaf), std::sregex_iterator());
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), leaves + 1) << text;
 }
@@ -188,7 +188,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "threads.servo_hz: unknown key (expected one of: servo, thoc, mpc, telemetry)"},
         BadCase{"unknown_top_level_key", "log:", "log:", "extra: 1\nlog:",
                 "extra: unknown key (expected one of: robot, controller, can_map, bus, clock, threads, realtime, "
-                "can, safety, command, dds, log)"},
+                "can, safety, command, test_hooks, dds, log)"},
+        BadCase{"test_hook_time", "log:", "log:", "test_hooks:\n  inject_mpc_failure_from_s: -2\nlog:",
+                "test_hooks.inject_mpc_failure_from_s: expected a daemon time >= 0 s (or -1: off), got -2"},
+        BadCase{"unknown_test_hook", "log:", "log:", "test_hooks:\n  fail_everything: 1\nlog:",
+                "test_hooks.fail_everything: unknown key (expected one of: inject_mpc_failure_from_s, "
+                "inject_thoc_failure_from_s)"},
+        BadCase{"pressure_margin", "safety:", "pressure_margin_Pa: 2.0e6", "pressure_margin_Pa: 30e6",
+                "safety.pressure_margin_Pa: expected a margin in [0, 20e6] Pa, got 30e6"},
         BadCase{"nan", "safety:", "imu_max_age_s: 0.005", "imu_max_age_s: .nan",
                 "safety.imu_max_age_s: expected an age in [0.001, 0.1] s, got .nan"},
         BadCase{"inf", "can:", "boot_timeout_s: 5.0", "boot_timeout_s: .inf",

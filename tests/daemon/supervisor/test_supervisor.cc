@@ -107,6 +107,9 @@ TEST_F(SupervisorTest, EveryFaultDampsInTheSameTick) {
       {"mpc", [](HealthReport& h) { h.mpc_failed = true; }, FaultCode::kMpcFailed},
       {"thoc", [](HealthReport& h) { h.thoc_failed = true; }, FaultCode::kThocFailed},
       {"bus off", [](HealthReport& h) { h.bus_off = 0; }, FaultCode::kBusOff},
+      {"stuck pressure", [](HealthReport& h) { h.stuck_sensor_joint = 2; }, FaultCode::kSensorStuck},
+      {"pressure range", [](HealthReport& h) { h.pressure_joint = 6, h.pressure_Pa = 30e6; }, FaultCode::kPressureImplausible},
+      {"command NaN", [](HealthReport& h) { h.command_not_finite = true; }, FaultCode::kCommandNotFinite},
   };
   for (const Case& c : cases) {
     FaultRing ring;
@@ -138,6 +141,7 @@ TEST_F(SupervisorTest, EveryFaultDampsInTheSameTick) {
     ASSERT_TRUE(next_fault(e)) << c.name;
     EXPECT_EQ(e.code, c.code) << c.name;
     EXPECT_TRUE(e.active) << c.name;
+    EXPECT_NE(e.text[0], '\0') << c.name << ": no cause";
     // Cleared on the falling edge, and the robot stays damped until the operator asks.
     s.update(tt += 0.001, h, nullptr);
     ASSERT_TRUE(next_fault(e)) << c.name;
@@ -232,6 +236,8 @@ TEST_F(SupervisorTest, UpdateDoesNotAllocate) {
   for (int i = 0; i < 1000; ++i) {
     HealthReport h = ok();
     h.imu_stale = (i / 100) % 2 == 1;  // faults raised and cleared
+    if ((i / 50) % 2 == 1) h.pressure_joint = 1, h.pressure_Pa = 25e6;  // formatted texts too
+    if ((i / 70) % 2 == 1) h.silent_node = 2, h.silent_reason = "wrong_dlc";
     tick(h, i % 10 == 0 ? &w : nullptr);
   }
   EXPECT_EQ(guard.count(), 0u);
