@@ -19,6 +19,14 @@ if(TARGET striderd AND TARGET strider-plant)
 endif()
 if(TARGET striderd AND TARGET strider-plant)
   strider_add_test(NAME test_hil_faults SOURCES test_hil_faults.cc
-    LIBS strider_hil strider_hil_test_util strider_supervisor LABELS hil fault TIMEOUT 900)
+    LIBS strider_hil strider_hil_test_util strider_supervisor strider_robot_config LABELS hil fault TIMEOUT 900)
   add_dependencies(test_hil_faults striderd strider-plant)
+  # Split in two ctests (about 40 s and 30 s wall) so ctest -j2 runs them side by side.
+  set_property(TEST test_hil_faults APPEND PROPERTY ENVIRONMENT "GTEST_FILTER=-*Frames*:*Deadline*")
+  add_test(NAME test_hil_faults_feedback COMMAND test_hil_faults --gtest_color=no --gtest_filter=*Frames*:*Deadline*)
+  set_tests_properties(test_hil_faults_feedback PROPERTIES LABELS "hil;fault" TIMEOUT 900
+    ENVIRONMENT "STRIDER_SOURCE_DIR=${PROJECT_SOURCE_DIR};STRIDER_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  strider_add_test(NAME test_hil_faults_system SOURCES test_hil_faults_system.cc
+    LIBS strider_hil strider_hil_test_util strider_supervisor LABELS hil fault TIMEOUT 900)
+  add_dependencies(test_hil_faults_system striderd strider-plant)
 endif()

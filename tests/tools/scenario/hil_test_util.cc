@@ -5,7 +5,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
+
+#include "daemon/supervisor/fault.h"
 
 #include "tests/support/test_paths.h"
 
@@ -44,6 +47,53 @@ std::vector<FaultLine> read_fault_log(const std::string& out_dir) {
     v.push_back(l);
   }
   return v;
+}
+
+const FaultLine* first_line(const std::vector<FaultLine>& log, int code) {
+  for (const FaultLine& l : log)
+    if (l.code == code && l.active) return &l;
+  return nullptr;
+}
+
+double damp_time(const std::vector<FaultLine>& log) {
+  return first_time(log, static_cast<int>(daemon::FaultCode::kStateChange), "-> damp");
+}
+
+void expect_damped_at(const std::vector<FaultLine>& log, double t_fault) {
+  const double t_damp = damp_time(log);
+  ASSERT_GE(t_damp, 0.0) << "never damped";
+  EXPECT_NEAR(t_damp, t_fault, 1e-9) << "damping must start in the tick the fault is detected";
+  EXPECT_LT(first_time(log, code(daemon::FaultCode::kStateChange), "damp -> "), 0.0)
+      << "left damping without an operator stand";
+}
+
+Scenario fault_walk(double duration_s) {
+  const std::string d = std::to_string(duration_s);
+  return parse_scenario("name: hil_fault\nduration_s: " + d +
+                            "\nheight_m: 0.75\ncontroller: mpc_thoc\ncommand:\n  - {t: 0.0, vx: 0.0}\n"
+                            "  - {t: 1.0, vx: 0.5, shape: quintic}\n  - {t: " + d + ", vx: 0.5}\n",
+                        "hil_fault");
+}
+
+void expect_daemon_kept_running(const HilResult& r, double duration_s) {
+  EXPECT_EQ(r.error, "") << "the daemon or the plant did not finish cleanly";
+  ASSERT_FALSE(r.run.log.empty());
+  EXPECT_GT(r.run.log.back().truth.t_s, duration_s - 0.1) << "the daemon's log stops early";
+}
+
+void use_config_copy(HilOptions& o, const std::string& robot_yaml, const std::string& extra) {
+  std::ifstream cfg_in(o.daemon_config);
+  std::stringstream cfg;
+  cfg << cfg_in.rdbuf();
+  const std::string conf_dir = test::source_path("config");
+  std::string c = cfg.str();
+  c = std::regex_replace(c, std::regex("robot: robot/strider.yaml"),
+                         "robot: " + (robot_yaml.empty() ? conf_dir + "/robot/strider.yaml" : robot_yaml));
+  c = std::regex_replace(c, std::regex("controller: controller/"), "controller: " + conf_dir + "/controller/");
+  c = std::regex_replace(c, std::regex("can_map: can/"), "can_map: " + conf_dir + "/can/");
+  c = std::regex_replace(c, std::regex("config: dds/"), "config: " + conf_dir + "/dds/");
+  o.daemon_config = (std::filesystem::path(o.out_dir) / "striderd_test.yaml").string();
+  std::ofstream(o.daemon_config) << c << "\n" << extra;
 }
 
 double first_time(const std::vector<FaultLine>& log, int code, const std::string& text_contains) {
