@@ -39,7 +39,8 @@ ServoLoop::ServoLoop(const model::Model& model, const robot::RobotConfig& robot,
                                      links.faults),
       pressure_check_(robot, PressureCheckSettings{settings.pressure_margin_Pa, settings.stuck_false_alarm_h,
                                                    pressure_lsb_Pa()}),
-      initial_gait_(cs.gait), expect_(bus.nodes().size(), true), emcy_seen_(bus.nodes().size(), 0) {
+      initial_gait_(cs.gait), expect_(bus.nodes().size(), true), emcy_seen_(bus.nodes().size(), 0),
+      boots_seen_(bus.nodes().size(), 0) {
   joint_node_.fill(-1);
   for (int i = 0; i < static_cast<int>(bus.map().nodes.size()); ++i)
     if (bus.map().nodes[i].kind == protocol::NodeKind::kValve)
@@ -179,11 +180,17 @@ void ServoLoop::check_health(double t_s, drivers::NodeHealth const* nodes, Healt
     if (nh.last_heartbeat_s >= 0.0 && t_s - nh.last_heartbeat_s > settings_.node_heartbeat_timeout_s &&
         h.heartbeat_lost_node < 0)
       h.heartbeat_lost_node = static_cast<int>(i);
+    if (nh.reboots != boots_seen_[i]) {  // booted on its own after it ran
+      boots_seen_[i] = nh.reboots;
+      last_reboot_tick_ = tick_;
+      reboot_node_ = static_cast<int>(i);
+    }
     if (nh.emcy_count != emcy_seen_[i]) {
       emcy_seen_[i] = nh.emcy_count;
       if (nh.last_emcy.error_code != 0x0000) h.emcy_node = static_cast<int>(i);
     }
   }
+  h.rebooted_node = last_reboot_tick_ >= 0 && tick_ - last_reboot_tick_ < 100 ? reboot_node_ : -1;  // held 100 ms
   const std::int64_t imu = bus_.imu_cycle();
   h.imu_stale = imu < 0 || static_cast<double>(tick_ - imu) * settings_.period_s > settings_.imu_max_age_s + 1e-9;
   const controller::SensorFrame& s = bus_.frame();
@@ -273,6 +280,7 @@ void ServoLoop::cyclic_step() {
     bus_.start_nodes();
     last_nmt_ns_ = cycle_start;
   }
+  restart_rebooted_nodes(h, cycle_start);
   if (out.reset_controller) {
     // Controller (re)start with this tick's sensors; THOC and MPC reset with their next job.
     estimation_.reset(s, cs_.height_m);
@@ -328,6 +336,19 @@ void ServoLoop::cyclic_step() {
   links_.snapshot.publish();
   if (settings_.log_every > 0 && tick_ % settings_.log_every == 0) push_log(tr);
   ++tick_;
+}
+
+// A node that booted on its own while the nodes run (power glitch, the plant restarted) has
+// lost its state and waits pre-operational without feedback: start it again (at most 10 Hz).
+// The supervisor damps on the reboot (check_health) and stays damped until an operator stand.
+void ServoLoop::restart_rebooted_nodes(const HealthReport& h, std::int64_t now_ns) {
+  bool restart = h.rebooted_node >= 0;
+  for (const drivers::NodeHealth& nh : bus_.nodes())
+    if (nh.heard && nh.nmt == protocol::NmtState::kPreOperational) restart = true;
+  if (restart && now_ns - last_nmt_ns_ > kNmtRepeatNs) {
+    bus_.start_nodes();
+    last_nmt_ns_ = now_ns;
+  }
 }
 
 void ServoLoop::send(const SupervisorOutput& out) {

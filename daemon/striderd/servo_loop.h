@@ -96,6 +96,7 @@ class ServoLoop {
   const OperatorCommand* due_command(double t_s);
   void check_health(double t_s, drivers::NodeHealth const* nodes, HealthReport& h);
   void send(const SupervisorOutput& out);
+  void restart_rebooted_nodes(const HealthReport& h, std::int64_t now_ns);
   void push_log(const ThocResult& tr);
 
   const robot::RobotConfig& robot_;
@@ -114,6 +115,9 @@ class ServoLoop {
   OperatorCommand cmd_;                  ///< the command taking effect this tick
   std::vector<bool> expect_;             ///< nodes waited for this cycle
   std::vector<std::uint64_t> emcy_seen_;
+  std::vector<std::uint64_t> boots_seen_;  ///< per node, NodeHealth::reboots seen
+  std::int64_t last_reboot_tick_ = -1;
+  int reboot_node_ = -1;
   std::int64_t tick_ = 0;                ///< SYNC count (daemon time = tick_ x period)
   std::int64_t reset_tick_ = -1;         ///< tick of the last controller (re)start
   bool running_ = false;                 ///< controller stages running (since reset_tick_)

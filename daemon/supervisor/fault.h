@@ -28,6 +28,7 @@ enum class FaultCode : std::uint16_t {
   kSensorStuck = 18,         ///< a joint's chamber pressures bit-identical for N fresh samples (sensor_plausibility.h)
   kPressureImplausible = 19, ///< a chamber pressure beyond [return, supply] by safety.pressure_margin_Pa
   kCommandNotFinite = 20,    ///< the controller computed a NaN / inf set-point (RobotBus sent 0 instead)
+  kNodeRebooted = 21,        ///< a node booted while running (power glitch, plant restart): damp, NMT start sent again
 };
 const char* to_string(FaultCode c);
 

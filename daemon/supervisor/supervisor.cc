@@ -113,6 +113,8 @@ const SupervisorOutput& Supervisor::update(double t_s, const HealthReport& h, co
   }
   condition(t_s, FaultCode::kCommandNotFinite, nodes_up && h.command_not_finite, -1,
             "actuator command not finite: sent as 0 (valve centred)");
+  condition(t_s, FaultCode::kNodeRebooted, nodes_up && h.rebooted_node >= 0, h.rebooted_node,
+            "node booted while running (state lost): starting it again");
   if (h.emcy_node >= 0) event(t_s, FaultCode::kNodeEmcy, true, h.emcy_node, "node EMCY");
   condition(t_s, FaultCode::kTxQueueFull, h.tx_queue_full, -1, "CAN TX queue full, frames dropped");
   // Faults that force damping (a TX-queue drop or an EMCY is reported, not acted on by itself).
@@ -123,7 +125,7 @@ const SupervisorOutput& Supervisor::update(double t_s, const HealthReport& h, co
       (1u << static_cast<unsigned>(FaultCode::kJointLimit)) | (1u << static_cast<unsigned>(FaultCode::kMpcFailed)) |
       (1u << static_cast<unsigned>(FaultCode::kThocFailed)) | (1u << static_cast<unsigned>(FaultCode::kBusOff)) |
       (1u << static_cast<unsigned>(FaultCode::kSensorStuck)) | (1u << static_cast<unsigned>(FaultCode::kPressureImplausible)) |
-      (1u << static_cast<unsigned>(FaultCode::kCommandNotFinite));
+      (1u << static_cast<unsigned>(FaultCode::kCommandNotFinite)) | (1u << static_cast<unsigned>(FaultCode::kNodeRebooted));
   const bool faulted = (out_.active_faults & kDampingFaults) != 0;
 
   switch (out_.state) {

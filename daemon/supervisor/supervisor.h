@@ -49,6 +49,7 @@ struct HealthReport {
   int pressure_joint = -1;         ///< chamber pressure out of range
   double pressure_Pa = 0.0;        ///< that reading
   bool command_not_finite = false; ///< a NaN / inf set-point was sent as 0 within the last 100 ms
+  int rebooted_node = -1;          ///< a node booted on its own within the last 100 ms
 };
 
 /// What the servo loop does this tick.

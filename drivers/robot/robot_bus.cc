@@ -166,6 +166,7 @@ void RobotBus::handle(int bus, const can::CanFrame& f, double t_s) {
     case 0x700: {
       protocol::HeartbeatMsg m;
       if (counters_.rejected.count(protocol::decode(f, id, m)) != CodecError::kOk) break;
+      if (m.state == protocol::NmtState::kBootUp && h.nmt == protocol::NmtState::kOperational) ++h.reboots;
       h.nmt = m.state;
       h.heard = true;
       if (m.state == protocol::NmtState::kBootUp) h.booted = true;

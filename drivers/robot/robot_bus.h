@@ -35,6 +35,7 @@ struct NodeHealth {
   protocol::NmtState nmt = protocol::NmtState::kBootUp;  ///< from its last heartbeat / boot-up
   bool heard = false;              ///< any heartbeat or boot-up seen since the last reset_nodes()
   bool booted = false;             ///< boot-up (heartbeat state 0) seen since the last reset_nodes()
+  std::uint64_t reboots = 0;       ///< boot-ups of this node after it reported operational (it restarted on its own)
   double last_heartbeat_s = -1.0;  ///< bus time of its last heartbeat
   std::int64_t last_feedback_cycle = -1;  ///< cycle of its last accepted TPDO1
   int missed_cycles = 0;           ///< consecutive cycles without an accepted TPDO1

@@ -66,6 +66,8 @@ answers on the CAN bus as the robot's valve nodes, foot motors and IMU would.
                       (TPDO1 repeats the counter of its last good frame)
   --stuck NODE[@T]    fault test: NODE's sensor values freeze (counter still advancing)
   --delay NODE[@T]    fault test: NODE's TPDO1 goes out one cycle late (after the next SYNC)
+  --reboot NODE@T     fault test: NODE restarts at T (boot-up, then pre-operational until
+                      the controller starts it again)
   --pressure-offset NODE[@T]:PA  fault test: PA added to a valve node's chamber pressures
   --gyro-bias NODE[@T]:RADPS  fault test: RADPS added to the IMU's rate about its x axis
   --bus-off BUS@T:S   fault test: at plant time T every other node of CAN-map bus BUS (the
@@ -79,7 +81,7 @@ struct Args {
   double duration_s = 0.0;
   std::uint64_t seed = 1;
   std::vector<std::string> silence, garbage;   ///< NODE or NODE@T_s (garbage: [:KIND])
-  std::vector<std::string> stuck, delay, pressure_offset, gyro_bias, bus_off;
+  std::vector<std::string> stuck, delay, reboot, pressure_offset, gyro_bias, bus_off;
   int priority = -1;                           ///< SCHED_FIFO priority; -1: 85 on the real-time clock, else 0
 };
 
@@ -109,6 +111,7 @@ Args parse(int argc, char** argv) {
     else if (k == "--garbage") a.garbage.push_back(v);
     else if (k == "--stuck") a.stuck.push_back(v);
     else if (k == "--delay") a.delay.push_back(v);
+    else if (k == "--reboot") a.reboot.push_back(v);
     else if (k == "--pressure-offset") a.pressure_offset.push_back(v);
     else if (k == "--gyro-bias") a.gyro_bias.push_back(v);
     else if (k == "--bus-off") a.bus_off.push_back(v);
@@ -132,7 +135,8 @@ struct TimedFault {
   std::string node;
   double t_s = 0.0;
   std::string what;
-  std::function<void(plant::NodeFault&)> apply;
+  std::function<void(plant::NodeFault&)> apply;  ///< empty for a reboot
+  bool reboot = false;
 };
 
 struct FaultSpec {
@@ -184,6 +188,10 @@ std::vector<TimedFault> node_faults(const Args& a, const protocol::CanMap& map) 
   flag("--silence", a.silence, "silenced", &plant::NodeFault::silent);
   flag("--stuck", a.stuck, "sensor values frozen", &plant::NodeFault::stuck);
   flag("--delay", a.delay, "TPDO1 one cycle late", &plant::NodeFault::delayed);
+  add("--reboot", a.reboot, false, [](auto, auto&, const FaultSpec&, auto&, TimedFault& t) {
+    t.what = "rebooted";
+    t.reboot = true;
+  });
   add("--garbage", a.garbage, false, [](auto, auto&, const FaultSpec& f, auto&, TimedFault& t) {
     const plant::GarbageKind k = plant::parse_garbage_kind(f.arg.empty() ? "random" : f.arg);
     t.what = std::string("sends garbage (") + plant::to_string(k) + ")";
@@ -205,6 +213,16 @@ std::vector<TimedFault> node_faults(const Args& a, const protocol::CanMap& map) 
   valued("--gyro-bias", a.gyro_bias, protocol::NodeKind::kImu, "the IMU", "gyro x biased by (rad/s) ",
          &plant::NodeFault::gyro_bias_x_radps);
   return out;
+}
+
+void apply_fault(plant::DeviceEmulator& emu, const TimedFault& t) {
+  if (t.reboot) {
+    emu.reboot(t.node);
+    return;
+  }
+  plant::NodeFault f = emu.fault(t.node);
+  t.apply(f);
+  emu.set_fault(t.node, f);
 }
 
 // A controller bus-off episode on one bus (virtual bus: the hub's bus-off of every other node).
@@ -294,9 +312,7 @@ int run(const Args& a) {
   std::vector<TimedFault> timed = node_faults(a, map);
   for (auto it = timed.begin(); it != timed.end();)
     if (it->t_s <= 0.0) {
-      plant::NodeFault f = emu.fault(it->node);
-      it->apply(f);
-      emu.set_fault(it->node, f);
+      apply_fault(emu, *it);
       it = timed.erase(it);
     } else {
       ++it;
@@ -323,9 +339,7 @@ int run(const Args& a) {
         ++it;
         continue;
       }
-      plant::NodeFault f = emu.fault(it->node);
-      it->apply(f);
-      emu.set_fault(it->node, f);
+      apply_fault(emu, *it);
       std::fprintf(stderr, "strider-plant: t = %.3f s: %s: %s\n", sim.time_s(), it->node.c_str(), it->what.c_str());
       it = timed.erase(it);
     }

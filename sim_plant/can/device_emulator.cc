@@ -120,18 +120,7 @@ void DeviceEmulator::handle(int bus, const can::CanFrame& f, double t_s, int& sy
         case NmtCommandCode::kStop: n.nmt = NmtState::kStopped; break;
         case NmtCommandCode::kEnterPreOperational: n.nmt = NmtState::kPreOperational; break;
         case NmtCommandCode::kResetNode:
-        case NmtCommandCode::kResetCommunication: {
-          Node fresh;
-          fresh.fault = n.fault;
-          fresh.plant_index = n.plant_index;
-          n = fresh;
-          can::CanFrame hb;
-          if (protocol::encode(protocol::HeartbeatMsg{NmtState::kBootUp}, map_.nodes[i].node_id, hb) ==
-              protocol::CodecError::kOk)
-            send(static_cast<int>(i), hb);
-          n.nmt = NmtState::kPreOperational;
-          break;
-        }
+        case NmtCommandCode::kResetCommunication: reboot(static_cast<int>(i)); break;
       }
     }
     return;
@@ -285,6 +274,24 @@ void DeviceEmulator::update_commands() {
       commands_.ankle_tau_Nm[n.plant_index] = active ? n.spool : 0.0;  // fail-safe: limp
     }
   }
+}
+
+void DeviceEmulator::reboot(int i) {
+  Node& n = nodes_[i];
+  Node fresh;
+  fresh.fault = n.fault;
+  fresh.plant_index = n.plant_index;
+  n = fresh;
+  can::CanFrame hb;
+  if (protocol::encode(protocol::HeartbeatMsg{NmtState::kBootUp}, map_.nodes[i].node_id, hb) == protocol::CodecError::kOk)
+    send(i, hb);
+  n.nmt = NmtState::kPreOperational;
+}
+
+void DeviceEmulator::reboot(const std::string& node) {
+  const int i = map_.find_node(node);
+  if (i < 0) throw std::runtime_error("DeviceEmulator: no node '" + node + "'");
+  reboot(i);
 }
 
 void DeviceEmulator::set_silent(const std::string& node, bool on) {

@@ -69,6 +69,9 @@ class DeviceEmulator {
   /// Fault injection: replaces node's fault (throws naming the node if the map has none).
   void set_fault(const std::string& node, const NodeFault& fault);
   const NodeFault& fault(const std::string& node) const;
+  /// Fault injection: the node restarts as after a power glitch (boot-up heartbeat, then
+  /// pre-operational: no feedback until the controller starts it again).
+  void reboot(const std::string& node);
 
   /// Feed the sensor readings and the valves' spool positions (LVDT, normalised) the next
   /// SYNC answers with (call after each plant step).
@@ -102,6 +105,7 @@ class DeviceEmulator {
   void on_sync(int bus, uint8_t counter);
   void send(int node, can::CanFrame& f);
   void send_feedback(int node, can::CanFrame& f, uint8_t counter);
+  void reboot(int node);
   void update_commands();
   uint16_t status_word(const Node& n) const;
 

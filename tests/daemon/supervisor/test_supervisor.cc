@@ -110,6 +110,7 @@ TEST_F(SupervisorTest, EveryFaultDampsInTheSameTick) {
       {"stuck pressure", [](HealthReport& h) { h.stuck_sensor_joint = 2; }, FaultCode::kSensorStuck},
       {"pressure range", [](HealthReport& h) { h.pressure_joint = 6, h.pressure_Pa = 30e6; }, FaultCode::kPressureImplausible},
       {"command NaN", [](HealthReport& h) { h.command_not_finite = true; }, FaultCode::kCommandNotFinite},
+      {"node reboot", [](HealthReport& h) { h.rebooted_node = 7; }, FaultCode::kNodeRebooted},
   };
   for (const Case& c : cases) {
     FaultRing ring;

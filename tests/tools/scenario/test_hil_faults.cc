@@ -47,21 +47,24 @@ struct NodeFaultCase {
   FaultCode expect;
   std::string why;
   double within_s;
+  double early_s = 0.0;  ///< may be seen this much before the onset (lockstep ordering, see the reboot test)
 };
 
-void run_node_fault(const NodeFaultCase& c, int expected_source) {
+std::vector<test_hil::FaultLine> run_node_fault(const NodeFaultCase& c, int expected_source) {
   HilOptions o = test_hil::options();
   o.plant_args = {c.option, c.node + "@" + std::to_string(kShortOnset) + (c.arg.empty() ? "" : ":" + c.arg)};
   const HilResult r = run_hil(test_hil::fault_walk(kShortDuration), o);
   test_hil::expect_daemon_kept_running(r, kShortDuration);
   const auto log = test_hil::read_fault_log(o.out_dir);
   const test_hil::FaultLine* f = first_line(log, code(c.expect));
-  ASSERT_NE(f, nullptr) << "no " << daemon::to_string(c.expect) << " fault";
-  EXPECT_GE(f->t_s, kShortOnset - 1e-9) << "raised before the onset: " << f->text;
+  EXPECT_NE(f, nullptr) << "no " << daemon::to_string(c.expect) << " fault";
+  if (!f) return log;
+  EXPECT_GE(f->t_s, kShortOnset - c.early_s - 1e-9) << "raised before the onset: " << f->text;
   EXPECT_LE(f->t_s - kShortOnset, c.within_s + 1e-6) << f->text;
   EXPECT_EQ(f->source, expected_source) << f->text;
   EXPECT_NE(f->text.find(c.why), std::string::npos) << "cause: '" << f->text << "', expected it to name " << c.why;
   test_hil::expect_damped_at(log, f->t_s);
+  return log;
 }
 
 TEST(HilFaults, SilencedValveNodeDampsWithinThreePeriods) {
@@ -101,6 +104,20 @@ TEST(HilFaults, StaleImuDampsWithinThreePeriodsAndIsReported) {
 TEST(HilFaults, SilencedFootMotorDampsWithinThreePeriods) {
   run_node_fault({"--silence", "l_ankle_pitch", "", FaultCode::kNodeSilent, "stopped sending", 3 * kPeriod},
                  node_index("l_ankle_pitch"));
+}
+
+// A node reboots (power glitch): boot-up, then pre-operational without feedback, its state
+// lost. The daemon damps on the boot-up, starts the node again (NMT start) and stays damped.
+// The plant reboots it on stepping to the onset, right after answering the previous SYNC, so
+// the boot-up may reach the daemon in the tick before the onset.
+TEST(HilFaults, RebootedNodeDampsAndIsStartedAgainWhileTheRobotStaysDamped) {
+  const auto log = run_node_fault(
+      {"--reboot", "r_knee", "", FaultCode::kNodeRebooted, "booted while running", kPeriod, kPeriod}, node_index("r_knee"));
+  // Its feedback came back: any node_silent after the boot-up was cleared again.
+  bool silent = false;
+  for (const auto& l : log)
+    if (l.code == code(FaultCode::kNodeSilent) && l.t_s >= kShortOnset - kPeriod) silent = l.active;
+  EXPECT_FALSE(silent) << "the node's feedback never came back after NMT start";
 }
 
 // Garbage: the node keeps sending, every TPDO1 is refused (and counted) by RobotBus, and the
