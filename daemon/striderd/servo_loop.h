@@ -26,6 +26,7 @@
 #include "daemon/striderd/exchange.h"
 #include "daemon/striderd/log_record.h"
 #include "daemon/striderd/thread_stats.h"
+#include "daemon/supervisor/sensor_plausibility.h"
 #include "daemon/supervisor/supervisor.h"
 #include "drivers/robot/robot_bus.h"
 
@@ -48,6 +49,8 @@ struct ServoLoopSettings {
   double joint_limit_margin_rad = 0.05;
   int mpc_fail_ticks = 5;
   int thoc_fail_ticks = 10;
+  double pressure_margin_Pa = 2.0e6;    ///< chamber pressure beyond [return, supply] by this: a fault
+  double stuck_false_alarm_h = 1000.0;  ///< stuck-pressure check sized for this false-alarm interval
   double stand_up_s = 0.05;             ///< supervisor stand-up (estimator settling) before walking
   double deadman_s = 0.5;              ///< walking stops without a fresh operator command for this long
   bool start_damped = false;            ///< nodes up -> damp; standing needs an operator stand (SupervisorSettings)
@@ -92,6 +95,8 @@ class ServoLoop {
   std::uint64_t log_records_lost() const { return log_lost_.load(std::memory_order_relaxed); }
   /// StateRing pushes that found it full (the telemetry thread behind). Any thread.
   std::uint64_t state_samples_lost() const { return state_lost_.load(std::memory_order_relaxed); }
+  /// Identical samples that make a stuck pressure sensor (0: check off).
+  int stuck_samples() const { return pressure_check_.stuck_samples(); }
 
  private:
   void startup_step();
@@ -100,6 +105,7 @@ class ServoLoop {
   const OperatorCommand* due_command(double t_s);
   void check_health(double t_s, drivers::NodeHealth const* nodes, HealthReport& h);
   void send(const SupervisorOutput& out);
+  void restart_rebooted_nodes(const HealthReport& h, std::int64_t now_ns);
   void push_log(const ThocResult& tr);
 
   const robot::RobotConfig& robot_;
@@ -110,12 +116,17 @@ class ServoLoop {
   controller::EstimationStage estimation_;
   controller::ServoStage servo_;
   Supervisor supervisor_;
+  PressurePlausibility pressure_check_;
+  std::array<int, robot::kNumHydraulicJoints> joint_node_{};  ///< hydraulic joint -> CAN-map node
   gait::GaitScheduler initial_gait_;
   controller::TorqueCommand damping_torque_;
   controller::ActuatorCommand act_;
   OperatorCommand cmd_;                  ///< the command taking effect this tick
   std::vector<bool> expect_;             ///< nodes waited for this cycle
   std::vector<std::uint64_t> emcy_seen_;
+  std::vector<std::uint64_t> boots_seen_;  ///< per node, NodeHealth::reboots seen
+  std::int64_t last_reboot_tick_ = -1;
+  int reboot_node_ = -1;
   std::int64_t tick_ = 0;                ///< SYNC count (daemon time = tick_ x period)
   std::int64_t reset_tick_ = -1;         ///< tick of the last controller (re)start
   bool running_ = false;                 ///< controller stages running (since reset_tick_)
@@ -126,6 +137,9 @@ class ServoLoop {
   std::int64_t last_mpc_status_tick_ = -1, last_thoc_status_tick_ = -1;
   std::uint64_t tx_full_seen_ = 0;
   std::int64_t last_tx_drop_tick_ = -1;
+  std::array<std::uint64_t, 8> bus_off_seen_{};  ///< per bus, bus-off transitions seen
+  std::uint64_t nonfinite_seen_ = 0;
+  std::int64_t last_nonfinite_tick_ = -1;
   std::atomic<std::uint64_t> log_lost_{0}, state_lost_{0};  ///< written by the servo thread only
   std::uint64_t cmd_applied_ = 0;
   std::atomic<std::uint8_t> published_state_{0};  ///< SupervisorState after the latest tick

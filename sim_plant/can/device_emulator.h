@@ -10,7 +10,9 @@
 //    otherwise HOLD / disabled -> spool 0.
 //  - On SYNC each operational node sends its TPDO1 (feedback) from the plant's sensors; the
 //    TPDOs of one bus (and the producer heartbeats) go out in one CanBus::send_batch.
-//  - Fault tests: a node can be silenced or made to send garbage payloads.
+//  - Fault tests (node_fault.h): a node can be silenced, send garbage (random, wrong DLC,
+//    out-of-range field, frozen counter), freeze its values, answer late, offset its
+//    pressures or (the IMU) bias its rate gyro.
 // poll()/on_sync() are allocation-free after construction.
 #include <poll.h>
 
@@ -20,6 +22,7 @@
 #include "drivers/can/can_bus.h"
 #include "drivers/protocol/can_map.h"
 #include "drivers/protocol/messages.h"
+#include "sim_plant/can/node_fault.h"
 #include "sim_plant/plant/plant_types.h"
 
 namespace strider::plant {
@@ -66,6 +69,12 @@ class DeviceEmulator {
   /// Fault injection: node (by name) silent, or sending random payloads in its frames.
   void set_silent(const std::string& node, bool on);
   void set_garbage(const std::string& node, bool on);
+  /// Fault injection: replaces node's fault (throws naming the node if the map has none).
+  void set_fault(const std::string& node, const NodeFault& fault);
+  const NodeFault& fault(const std::string& node) const;
+  /// Fault injection: the node restarts as after a power glitch (boot-up heartbeat, then
+  /// pre-operational: no feedback until the controller starts it again).
+  void reboot(const std::string& node);
 
   /// Feed the sensor readings and the valves' spool positions (LVDT, normalised) the next
   /// SYNC answers with (call after each plant step).
@@ -83,10 +92,17 @@ class DeviceEmulator {
     protocol::NmtState nmt = protocol::NmtState::kBootUp;
     uint16_t control_word = 0;
     bool heartbeat_lost = false;
-    bool silent = false;
-    bool garbage = false;
+    NodeFault fault;
     int plant_index = -1;   ///< hydraulic joint, ankle index, or -1 (IMU)
     double spool = 0.0;     ///< latest valve set-point / motor torque
+    // Fault state: the readings a stuck node repeats, the counter a frozen one repeats, the
+    // TPDO1 a delayed one has not sent yet.
+    bool held_valid = false;
+    SensorReadings held{};
+    double held_spool = 0.0;
+    uint8_t last_counter = 0;
+    bool has_pending = false;
+    can::CanFrame pending{};
   };
   static constexpr int kMaxPollBuses = 8;
   // Reads the buses that fds (n_fds entries, from fill_pollfds) report readable and those
@@ -99,8 +115,12 @@ class DeviceEmulator {
   void send(int node, can::CanFrame& f);
   // Applies node's fault injection to f; false if the node is silenced (nothing to send).
   bool outgoing(int node, can::CanFrame& f);
+  // A TPDO1 through the node's feedback faults (shape-keeping garbage, one-cycle delay), then
+  // outgoing(); false if nothing goes out this cycle.
+  bool feedback_out(int node, can::CanFrame& f, uint8_t counter);
   // Sends out_[0..n) on `bus` in one CanBus::send_batch (one hub message on the virtual bus).
   void send_out(int bus, std::size_t n);
+  void reboot(int node);
   void update_commands();
   uint16_t status_word(const Node& n) const;
 

@@ -182,9 +182,15 @@ TEST_P(BadInputBinary, ExitsWithTheMessage) {
   const int st = ::pclose(p);
   ASSERT_TRUE(WIFEXITED(st)) << cmd << " died of a signal: " << out;
   EXPECT_NE(WEXITSTATUS(st), 0) << cmd << " accepted the file: " << out;
-  const std::size_t at = out.find(path + ": ");
-  EXPECT_NE(at, std::string::npos) << cmd << " did not name the file: " << out;
-  EXPECT_EQ(out.find("fault"), std::string::npos) << cmd << " started running: " << out;
+  // The last line is the error: "PROGRAM: FILE: ..." (the program's name, then the file).
+  std::string last = out;
+  while (!last.empty() && last.back() == '\n') last.pop_back();
+  last = last.substr(last.rfind('\n') == std::string::npos ? 0 : last.rfind('\n') + 1);
+  const std::string program = fs::path(cmd.substr(0, cmd.find(' '))).filename().string();
+  EXPECT_EQ(last.rfind(program + ": " + path + ": ", 0), 0u) << cmd << ": the last line is not the error: " << out;
+  // Nothing started: no supervisor state change, no plant step.
+  EXPECT_EQ(out.find(" -> wait_nodes"), std::string::npos) << cmd << " started running: " << out;
+  EXPECT_EQ(out.find("stopped at t ="), std::string::npos) << cmd << " started running: " << out;
 }
 
 std::vector<BadInput> cases_read_by_a_binary() {
