@@ -10,6 +10,9 @@ if(TARGET striderd AND TARGET strider-plant AND TARGET strider-monitor)
   strider_add_test(NAME test_telemetry_hil SOURCES test_telemetry_hil.cc
     LIBS strider_telemetry_rig LABELS dds hil tools TIMEOUT 600)
   add_dependencies(test_telemetry_hil striderd strider-plant strider-monitor)
+  # Its operator remotes send on the wall clock while the daemon runs lockstep: a test beside it
+  # on 2 cores starves them past the 0.5 s deadman (seen in a ctest -j2: stand instead of walk).
+  set_tests_properties(test_telemetry_hil PROPERTIES RUN_SERIAL TRUE)
   # A stalled subscriber and the servo's latency histogram (real-time clock: run alone).
   strider_add_test(NAME test_telemetry_stall SOURCES test_telemetry_stall.cc
     LIBS strider_telemetry_rig LABELS dds hil TIMEOUT 300)
