@@ -36,6 +36,12 @@ if(STRIDER_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()
+# GCC's -Wmaybe-uninitialized gives false positives under sanitizer instrumentation at -O1
+# (seen in Eigen's check_for_aliasing on a constructed transpose); the uninstrumented Release
+# build keeps it as an error.
+if(STRIDER_SANITIZE OR STRIDER_TSAN)
+  target_compile_options(strider_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()
 # Sanitizer builds skip mlockall (daemon/rt/thread_scheduling.cc, strider-plant).
 if(STRIDER_SANITIZE OR STRIDER_TSAN OR STRIDER_FUZZ)
   add_compile_definitions(STRIDER_SANITIZED=1)

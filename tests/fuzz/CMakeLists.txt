@@ -15,6 +15,7 @@ function(strider_add_fuzz_target NAME)
     target_sources(${NAME} PRIVATE replay_main.cc)
     add_test(NAME ${NAME}_corpus COMMAND ${NAME} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${NAME})
     set_tests_properties(${NAME}_corpus PROPERTIES LABELS "unit;fuzz" TIMEOUT 120)
+    add_dependencies(strider_unit_tests ${NAME})
   endif()
 endfunction()
 
