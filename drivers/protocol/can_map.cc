@@ -105,6 +105,22 @@ std::string bus_uri(const std::string& base_uri, const CanMap& map, int bus) {
   if (bus < 0 || bus >= static_cast<int>(map.buses.size())) throw std::out_of_range("bus_uri: no bus " + std::to_string(bus));
   const BusSpec& b = map.buses[bus];
   if (base_uri == "socketcan" || base_uri == "socketcan:") return "socketcan:" + b.socketcan;
+  // "socketcan:IF0,IF1,...": one interface per bus of the map, in the map's order.
+  if (base_uri.rfind("socketcan:", 0) == 0 && base_uri.find(',') != std::string::npos) {
+    std::vector<std::string> ifaces;
+    for (std::size_t a = 10;;) {
+      const std::size_t c = base_uri.find(',', a);
+      ifaces.push_back(base_uri.substr(a, c == std::string::npos ? std::string::npos : c - a));
+      if (c == std::string::npos) break;
+      a = c + 1;
+    }
+    if (ifaces.size() != map.buses.size())
+      throw std::invalid_argument("bus_uri: '" + base_uri + "' names " + std::to_string(ifaces.size()) +
+                                  " interfaces but the CAN map has " + std::to_string(map.buses.size()) + " buses");
+    for (const std::string& i : ifaces)
+      if (i.empty()) throw std::invalid_argument("bus_uri: '" + base_uri + "' has an empty interface name");
+    return "socketcan:" + ifaces[bus];
+  }
   if (base_uri.rfind("virtual:", 0) == 0) {
     const auto q = base_uri.find('?');
     std::string name = base_uri.substr(0, q) + "-" + b.name;
@@ -122,7 +138,7 @@ std::string bus_uri(const std::string& base_uri, const CanMap& map, int bus) {
   }
   if (map.buses.size() == 1) return base_uri;
   throw std::invalid_argument("bus_uri: '" + base_uri + "' names one bus but the CAN map has " +
-                              std::to_string(map.buses.size()) + "; use 'socketcan' or 'virtual:NAME'");
+                              std::to_string(map.buses.size()) + "; use 'socketcan', 'socketcan:IF0,IF1,...' (one interface per bus) or 'virtual:NAME'");
 }
 
 }  // namespace strider::protocol

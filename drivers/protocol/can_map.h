@@ -62,7 +62,9 @@ struct CanMap {
 CanMap load_can_map(const std::string& path);
 
 /// Per-bus URI from a base URI: "virtual:NAME[?q]" -> "virtual:NAME-<bus>[?q]" (bitrate and
-/// dbitrate from the map appended unless q sets them); "socketcan" -> "socketcan:<iface>".
+/// dbitrate from the map appended unless q sets them); "socketcan" -> "socketcan:<iface>" (the
+/// map's interface); "socketcan:IF0,IF1,..." -> "socketcan:IF<bus>" (one name per bus of the map,
+/// e.g. vcan0,vcan1,vcan2 for a loopback test; another count throws).
 /// Anything else is returned unchanged when the map has one bus, else throws.
 std::string bus_uri(const std::string& base_uri, const CanMap& map, int bus);
 

@@ -31,6 +31,11 @@ TEST(CanMap, CommittedMapCoversEveryUrdfJoint) {
   EXPECT_EQ(bus_uri("virtual:robot?drop=0.1", m, 1), "virtual:robot-right_leg?drop=0.1&bitrate=1000000&dbitrate=5000000");
   EXPECT_EQ(bus_uri("socketcan", m, 2), "socketcan:can2");
   EXPECT_THROW(bus_uri("socketcan:vcan0", m, 0), std::invalid_argument);
+  // One interface per bus, in the map's order (the vcan loopback test's vcan0..vcan2).
+  EXPECT_EQ(bus_uri("socketcan:vcan0,vcan1,vcan2", m, 0), "socketcan:vcan0");
+  EXPECT_EQ(bus_uri("socketcan:vcan0,vcan1,vcan2", m, 2), "socketcan:vcan2");
+  EXPECT_THROW(bus_uri("socketcan:vcan0,vcan1", m, 0), std::invalid_argument);
+  EXPECT_THROW(bus_uri("socketcan:vcan0,,vcan2", m, 1), std::invalid_argument);
 }
 
 std::string error_of(const std::string& yaml) {
