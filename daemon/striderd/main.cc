@@ -25,7 +25,8 @@ operator commands on DDS strider/command.
 
   --config FILE        daemon configuration (config/striderd.yaml)
   --bus URI            base CAN URI, overriding the config's `bus`:
-                       socketcan (the CAN map's can0/can1/can2), or virtual:NAME
+                       socketcan (the CAN map's can0/can1/can2), socketcan:IF0,IF1,IF2
+                       (one interface per bus, e.g. vcan0,vcan1,vcan2), or virtual:NAME
                        (userspace virtual buses NAME-<bus>, this host only)
   --clock MODE         realtime (CLOCK_MONOTONIC, absolute sleeps) or lockstep
                        (each servo tick as soon as the plant answered the last)

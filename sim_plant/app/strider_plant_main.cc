@@ -39,7 +39,8 @@ answers on the CAN bus as the robot's valve nodes, foot motors and IMU would.
 
   --robot FILE        robot YAML (config/robot/strider.yaml); names the URDF
   --bus URI           base bus URI: virtual:NAME (one virtual bus per CAN-map bus,
-                      NAME-<bus>) or socketcan (the interfaces of the CAN map)
+                      NAME-<bus>), socketcan (the interfaces of the CAN map) or
+                      socketcan:IF0,IF1,IF2 (one interface per bus, e.g. vcan0,vcan1,vcan2)
   --clock MODE        lockstep (default): one 1 ms servo period per SYNC received on
                       the first bus, deterministic; realtime: physics paced by the
                       wall clock (CLOCK_MONOTONIC, absolute sleeps) from the first

@@ -42,3 +42,16 @@ if(TARGET test_socketcan)
                --gtest_filter=SocketCan.NoBufferIsCountedAndNotFatal)
   set_tests_properties(vcan_socketcan vcan_socketcan_small_txq PROPERTIES LABELS vcan TIMEOUT 400)
 endif()
+
+# The whole system over real vcan0..vcan2 (issue 15, docs/vcan.md): strider-plant and striderd
+# in lockstep and in real time inside the VM, can-utils recording and injecting; the checks of
+# the exported records run on the host (test_vcan_traffic, not a ctest entry of its own: it
+# needs the VM run's files).
+add_executable(test_vcan_traffic vcan_traffic_test.cc)
+target_link_libraries(test_vcan_traffic PRIVATE strider_can_protocol strider_can strider_test_support GTest::gtest
+                      strider_warnings)
+add_dependencies(test_vcan_traffic strider-vcan-setup strider-scenario strider-plant striderd strider-candump)
+add_test(NAME vcan_hil
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_vcan.sh ${STRIDER_VCAN_VM} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE:test_vcan_traffic>)
+set_tests_properties(vcan_hil PROPERTIES LABELS vcan TIMEOUT 900)

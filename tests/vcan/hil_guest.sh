@@ -1,0 +1,97 @@
+#!/bin/sh
+# Runs INSIDE the scripts/vcan-vm guest (busybox sh) on real vcan0..vcan2: strider-plant and
+# striderd over SocketCAN (strider-scenario --mode hil --bus socketcan), first in lockstep,
+# then in real time, with can-utils as the independent client on the same buses:
+#   - candump -L and strider-candump record every frame of the lockstep run;
+#   - cansend injects unknown and malformed frames while the lockstep daemon runs;
+#   - canbusload watches the buses during the real-time run.
+# Everything lands in $STRIDER_EXPORT (copied back to the host by vcan-vm --export); the
+# checks run on the host (tests/vcan/hil_vcan.sh, test_vcan_traffic). The script itself
+# fails only when a step could not run at all; what the robot did is for the checks.
+# Usage: hil_guest.sh BIN_DIR SOURCE_DIR SCENARIO
+set -u
+bin="$1" src="$2" scenario="$3" out="${STRIDER_EXPORT:?run me with vcan-vm --export}"
+ifaces="vcan0 vcan1 vcan2"
+now_s() { cut -d' ' -f1 /proc/uptime; }
+say() { echo "hil_guest [$(now_s) s]: $*"; }
+
+# The recorders are SCHED_OTHER beside SCHED_FIFO processes on one vCPU: give their sockets
+# room for a long starvation (the kernel drops frames only when a receive queue is full;
+# candump -d reports such drops).
+echo 16777216 >/proc/sys/net/core/rmem_max
+echo 16777216 >/proc/sys/net/core/rmem_default
+
+# ---- lockstep run, recorded by candump -L and strider-candump --------------------------
+candump -L -d vcan0 vcan1 vcan2 >"$out/candump.log" 2>"$out/candump.err" &
+candump_pid=$!
+sc_pids=""
+for i in $ifaces; do
+  "$bin/strider-candump" "socketcan:$i" >"$out/strider-candump-$i.log" 2>"$out/strider-candump-$i.err" &
+  sc_pids="$sc_pids $!"
+done
+for i in $ifaces; do
+  n=0
+  until grep -q "listening" "$out/strider-candump-$i.err" 2>/dev/null; do
+    n=$((n + 1)); [ $n -gt 600 ] && { say "strider-candump on $i did not start"; exit 1; }
+    sleep 0.1
+  done
+done
+sleep 1  # candump prints no ready line; it opens its sockets within this
+
+# The injector: once the daemon is in its walk (vcan0 has carried 3000 frames, about 0.4 s of
+# the schedule), unknown and malformed frames 20 ms apart (all within 0.1 s of simulated time
+# under TCG, 0.6 s where lockstep runs faster than real time). Each line of injected.txt:
+# KIND IFACE CANSEND-FRAME (KIND unknown: no node of the CAN map uses the id; malformed: a
+# node's feedback id with the wrong format or length).
+inject() {
+  n=0
+  while [ "$(wc -l <"$out/strider-candump-vcan0.log")" -lt 3000 ]; do
+    n=$((n + 1)); [ $n -gt 3000 ] && { say "injector: vcan0 never carried 3000 frames"; return 1; }
+    sleep 0.1
+  done
+  : >"$out/injected.txt"
+  for round in 1 2 3; do
+    for spec in "unknown vcan0 123##1.11.22.33.44" "unknown vcan2 7F0#DEADBEEF" \
+                "malformed vcan0 191#0102" "malformed vcan2 1B1##1.01.02.03.04.05.06.07.08"; do
+      set -- $spec
+      cansend "$2" "$3" && echo "$spec" >>"$out/injected.txt"
+      sleep 0.02
+    done
+  done
+  say "injector: sent $(wc -l <"$out/injected.txt") frames"
+}
+inject >"$out/injector.log" 2>&1 &
+inject_pid=$!
+
+say "lockstep run"
+t0=$(now_s)
+"$bin/strider-scenario" run "$scenario" --out "$out/lockstep" --mode hil --clock lockstep --bus socketcan:vcan0,vcan1,vcan2 \
+  --no-plots >"$out/lockstep.log" 2>&1
+echo "lockstep_rc=$?" >"$out/status.txt"
+echo "lockstep_wall_s=$(awk -v a="$t0" -v b="$(now_s)" 'BEGIN { print b - a }')" >>"$out/status.txt"
+wait "$inject_pid"; echo "inject_rc=$?" >>"$out/status.txt"
+# The buses are idle now: let the recorders drain their queues, then stop them.
+sleep 2
+kill -INT $candump_pid $sc_pids
+wait
+cat "$out/injector.log"
+say "lockstep run done: $(tr '\n' ' ' <"$out/status.txt")"
+
+# ---- real-time run, watched by canbusload -----------------------------------------------
+canbusload -t vcan0@1000000 vcan1@1000000 vcan2@1000000 >"$out/canbusload.txt" 2>&1 &
+busload_pid=$!
+say "real-time run"
+t0=$(now_s)
+"$bin/strider-scenario" run "$scenario" --out "$out/realtime" --mode hil --clock realtime --bus socketcan:vcan0,vcan1,vcan2 \
+  --no-plots >"$out/realtime.log" 2>&1
+echo "realtime_rc=$?" >>"$out/status.txt"
+echo "realtime_wall_s=$(awk -v a="$t0" -v b="$(now_s)" 'BEGIN { print b - a }')" >>"$out/status.txt"
+sleep 1
+kill -INT $busload_pid
+wait $busload_pid
+say "done: $(tr '\n' ' ' <"$out/status.txt")"
+for run in lockstep realtime; do
+  echo "---- $run: strider-scenario output"; tail -n 30 "$out/$run.log"
+  echo "---- $run: daemon timing.json"; cat "$out/$run/daemon/timing.json" 2>/dev/null
+done
+exit 0
