@@ -54,4 +54,5 @@ add_dependencies(test_vcan_traffic strider-vcan-setup strider-scenario strider-p
 add_test(NAME vcan_hil
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_vcan.sh ${STRIDER_VCAN_VM} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           $<TARGET_FILE:test_vcan_traffic>)
-set_tests_properties(vcan_hil PROPERTIES LABELS vcan TIMEOUT 900)
+# Measured 6.6 min at load average 13-16 (docs/vcan.md); the guest's own limit is 840 s.
+set_tests_properties(vcan_hil PROPERTIES LABELS vcan TIMEOUT 1200)

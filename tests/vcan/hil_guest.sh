@@ -12,6 +12,8 @@
 set -u
 bin="$1" src="$2" scenario="$3" out="${STRIDER_EXPORT:?run me with vcan-vm --export}"
 ifaces="vcan0 vcan1 vcan2"
+# Under qemu TCG on a loaded host the plant's start (MuJoCo loading the model) took over the
+# runner's default 60 s: both runs get 300 s to start and 300 s between simulated steps.
 now_s() { cut -d' ' -f1 /proc/uptime; }
 say() { echo "hil_guest [$(now_s) s]: $*"; }
 
@@ -43,10 +45,9 @@ sleep 1  # candump prints no ready line; it opens its sockets within this
 # under TCG, 0.6 s where lockstep runs faster than real time). Each line of injected.txt:
 # KIND IFACE CANSEND-FRAME (KIND unknown: no node of the CAN map uses the id; malformed: a
 # node's feedback id with the wrong format or length).
-inject() {
-  n=0
+inject() {  # inject SCENARIO_PID
   while [ "$(wc -l <"$out/strider-candump-vcan0.log")" -lt 3000 ]; do
-    n=$((n + 1)); [ $n -gt 3000 ] && { say "injector: vcan0 never carried 3000 frames"; return 1; }
+    kill -0 "$1" 2>/dev/null || { say "injector: the run ended before vcan0 carried 3000 frames"; return 1; }
     sleep 0.1
   done
   : >"$out/injected.txt"
@@ -60,13 +61,14 @@ inject() {
   done
   say "injector: sent $(wc -l <"$out/injected.txt") frames"
 }
-inject >"$out/injector.log" 2>&1 &
-inject_pid=$!
-
 say "lockstep run"
 t0=$(now_s)
 "$bin/strider-scenario" run "$scenario" --out "$out/lockstep" --mode hil --clock lockstep --bus socketcan:vcan0,vcan1,vcan2 \
-  --no-plots >"$out/lockstep.log" 2>&1
+  --start-timeout 300 --stall-timeout 300 --no-plots >"$out/lockstep.log" 2>&1 &
+scenario_pid=$!
+inject "$scenario_pid" >"$out/injector.log" 2>&1 &
+inject_pid=$!
+wait "$scenario_pid"
 echo "lockstep_rc=$?" >"$out/status.txt"
 echo "lockstep_wall_s=$(awk -v a="$t0" -v b="$(now_s)" 'BEGIN { print b - a }')" >>"$out/status.txt"
 wait "$inject_pid"; echo "inject_rc=$?" >>"$out/status.txt"
@@ -83,7 +85,7 @@ busload_pid=$!
 say "real-time run"
 t0=$(now_s)
 "$bin/strider-scenario" run "$scenario" --out "$out/realtime" --mode hil --clock realtime --bus socketcan:vcan0,vcan1,vcan2 \
-  --no-plots >"$out/realtime.log" 2>&1
+  --start-timeout 300 --stall-timeout 300 --no-plots >"$out/realtime.log" 2>&1
 echo "realtime_rc=$?" >>"$out/status.txt"
 echo "realtime_wall_s=$(awk -v a="$t0" -v b="$(now_s)" 'BEGIN { print b - a }')" >>"$out/status.txt"
 sleep 1

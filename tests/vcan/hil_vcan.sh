@@ -16,7 +16,7 @@ for b in strider-scenario strider-plant striderd strider-candump; do
 done
 # 1.5 GB: MuJoCo, Cyclone DDS and the three processes, with every library in the RAM disk.
 # Two vCPUs: TCG runs each on a host thread, and the plant and the daemon run side by side.
-"$vm" --build-dir "$build" --name vcan_hil --memory 1536M --smp 2 --timeout 540 \
+"$vm" --build-dir "$build" --name vcan_hil --memory 1536M --smp 2 --timeout 840 \
   --iface vcan0 --iface vcan1 --iface vcan2 --export "$export_dir" \
   --copy "$src/config" "${bins[@]}" \
   -- "$src/tests/vcan/hil_guest.sh" "$build/bin" "$src" "$src/config/scenarios/vcan_short.yaml"

@@ -215,20 +215,22 @@ HilResult run_hil(const Scenario& sc, const HilOptions& opt) {
   // The plant opens the buses first: virtual-bus hubs are forked by the first opener and
   // inherit its scheduling (the plant's SCHED_FIFO on the real-time clock).
   {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                               std::chrono::duration<double>(opt.start_timeout_s));
     while (slurp(out + "/plant.log").find("strider-plant: ready") == std::string::npos) {
       if (!plant.running())
         throw std::runtime_error("strider-plant exited (status " + std::to_string(plant.status()) + ") at start:\n" +
                                  plant.log_tail(8));
-      if (std::chrono::steady_clock::now() > until) throw std::runtime_error("strider-plant not ready within 60 s");
+      if (std::chrono::steady_clock::now() > until)
+        throw std::runtime_error("strider-plant not ready within " + std::to_string(opt.start_timeout_s) + " s");
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
   ChildProcess daemon(daemon_argv, out + "/striderd.log");
 
   // The command profile, as timed commands on the daemon's clock (t_apply), then a sentinel.
-  if (!writer.wait_for_readers(1, 60.0)) {
-    res.error = "striderd did not subscribe to strider/command within 60 s";
+  if (!writer.wait_for_readers(1, opt.start_timeout_s)) {
+    res.error = "striderd did not subscribe to strider/command within " + std::to_string(opt.start_timeout_s) + " s";
   } else {
     const long n = std::lround(sc.duration_s / kCommandPeriod_s);
     dds::OperatorCommandMsg m;

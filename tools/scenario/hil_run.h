@@ -25,6 +25,7 @@ struct HilOptions {
   std::string bus_uri;                ///< base CAN URI; "" = a fresh virtual bus for this run
   int dds_domain = -1;                ///< DDS domain for this run; -1 = derived from the pid
   double stall_timeout_s = 30.0;      ///< no simulated progress for this long (wall) ends the run
+  double start_timeout_s = 60.0;      ///< wall s for the plant to be ready and the daemon to subscribe
   std::vector<std::string> plant_args;   ///< extra strider-plant arguments (fault tests)
   std::vector<std::string> daemon_args;  ///< extra striderd arguments
   double estop_at_s = -1.0;           ///< >= 0: the operator's commands from this time on are estop

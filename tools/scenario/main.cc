@@ -28,6 +28,9 @@ void usage(std::FILE* f) {
                "  --daemon-config FILE  hil: striderd configuration (default: config/striderd.yaml)\n"
                "  --bus URI             hil: base CAN URI (default: a fresh virtual bus; socketcan for the CAN\n"
                "                        map's interfaces, socketcan:vcan0,vcan1,vcan2 for one per bus)\n"
+               "  --start-timeout S     hil: wall seconds for the plant to start and the daemon to subscribe\n"
+               "                        (default 60; more under emulation, e.g. the qemu VM of docs/vcan.md)\n"
+               "  --stall-timeout S     hil: wall seconds without simulated progress that end the run (default 30)\n"
                "  --log-rate HZ         log.csv rows per second, 1..1000 (default 100)\n"
                "  --no-plots            skip the PNG plots\n"
                "Writes DIR/report.json (metrics from the plant's ground truth), DIR/log.csv and plots.\n"
@@ -54,6 +57,7 @@ int main(int argc, char** argv) {
   std::string controller = std::string(STRIDER_SOURCE_DIR) + "/config/controller/default.yaml";
   bool plots = true;
   double log_rate_Hz = 100.0;
+  double start_timeout_s = 60.0, stall_timeout_s = 30.0;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](const char* name) -> std::string {
@@ -71,6 +75,16 @@ int main(int argc, char** argv) {
     else if (a == "--daemon-config") daemon_config = value("--daemon-config");
     else if (a == "--bus") bus_uri = value("--bus");
     else if (a == "--no-plots") plots = false;
+    else if (a == "--start-timeout" || a == "--stall-timeout") {
+      const std::string v = value(a.c_str());
+      char* end = nullptr;
+      const double s = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(s > 0.0 && s <= 3600.0)) {
+        std::fprintf(stderr, "strider-scenario: %s must be seconds in (0, 3600], got '%s'\n", a.c_str(), v.c_str());
+        return 2;
+      }
+      (a == "--start-timeout" ? start_timeout_s : stall_timeout_s) = s;
+    }
     else if (a == "--log-rate") {
       const std::string v = value("--log-rate");
       char* end = nullptr;
@@ -144,6 +158,8 @@ int main(int argc, char** argv) {
       h.out_dir = out_dir;
       h.realtime = opt.realtime;
       h.bus_uri = bus_uri;
+      h.start_timeout_s = start_timeout_s;
+      h.stall_timeout_s = stall_timeout_s;
       h.progress = opt.progress;
       const HilResult hr = run_hil(sc, h);
       res = hr.run;
