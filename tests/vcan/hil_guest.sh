@@ -23,6 +23,14 @@ say() { echo "hil_guest [$(now_s) s]: $*"; }
 echo 16777216 >/proc/sys/net/core/rmem_max
 echo 16777216 >/proc/sys/net/core/rmem_default
 
+# The daemon's configuration with a longer lockstep reply timeout (wall clock; 2 s in
+# config/striderd.yaml): a TCG stall of more than 2 s made one lockstep cycle incomplete, its
+# feedback then arrived stale (6 more rejected frames) and the run diverged from the
+# virtual-bus run. Written beside the original so that its relative paths still resolve.
+daemon_config="$src/config/striderd_vcan_vm.yaml"
+sed 's/^\(  lockstep_reply_timeout_s:\) [0-9.]*/\1 60.0/' "$src/config/striderd.yaml" >"$daemon_config"
+grep -q "^  lockstep_reply_timeout_s: 60.0" "$daemon_config" || { say "cannot set lockstep_reply_timeout_s"; exit 1; }
+
 # ---- lockstep run, recorded by candump -L and strider-candump --------------------------
 candump -L -d vcan0 vcan1 vcan2 >"$out/candump.log" 2>"$out/candump.err" &
 candump_pid=$!
@@ -64,7 +72,7 @@ inject() {  # inject SCENARIO_PID
 say "lockstep run"
 t0=$(now_s)
 "$bin/strider-scenario" run "$scenario" --out "$out/lockstep" --mode hil --clock lockstep --bus socketcan:vcan0,vcan1,vcan2 \
-  --start-timeout 300 --stall-timeout 300 --no-plots >"$out/lockstep.log" 2>&1 &
+  --daemon-config "$daemon_config" --start-timeout 300 --stall-timeout 300 --no-plots >"$out/lockstep.log" 2>&1 &
 scenario_pid=$!
 inject "$scenario_pid" >"$out/injector.log" 2>&1 &
 inject_pid=$!
@@ -85,7 +93,7 @@ busload_pid=$!
 say "real-time run"
 t0=$(now_s)
 "$bin/strider-scenario" run "$scenario" --out "$out/realtime" --mode hil --clock realtime --bus socketcan:vcan0,vcan1,vcan2 \
-  --start-timeout 300 --stall-timeout 300 --no-plots >"$out/realtime.log" 2>&1
+  --daemon-config "$daemon_config" --start-timeout 300 --stall-timeout 300 --no-plots >"$out/realtime.log" 2>&1
 echo "realtime_rc=$?" >>"$out/status.txt"
 echo "realtime_wall_s=$(awk -v a="$t0" -v b="$(now_s)" 'BEGIN { print b - a }')" >>"$out/status.txt"
 sleep 1
