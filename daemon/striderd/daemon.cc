@@ -189,6 +189,9 @@ DaemonTiming Daemon::timing() const {
   return t;
 }
 
+std::uint64_t Daemon::commands_received() const { return telemetry_ ? telemetry_->commands_received() : 0; }
+std::uint64_t Daemon::commands_rejected() const { return telemetry_ ? telemetry_->commands_rejected() : 0; }
+
 std::array<int, 3> Daemon::realtime_tids() const {
   return {servo_stats_.tid.load(), thoc_stats_.tid.load(), mpc_stats_.tid.load()};
 }

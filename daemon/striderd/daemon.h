@@ -73,6 +73,12 @@ class Daemon {
   DaemonTiming timing() const;
   /// Kernel thread ids of servo, THOC, MPC (0 until started).
   std::array<int, 3> realtime_tids() const;
+  /// The servo thread's counters and histograms (atomics: any thread may read them; tests take
+  /// a phase's latency histogram as the difference of two reads).
+  const ThreadStats& servo_stats() const { return servo_stats_; }
+  /// Operator commands the intake received / rejected (any thread; 0 without DDS or before start).
+  std::uint64_t commands_received() const;
+  std::uint64_t commands_rejected() const;
   /// The real-time threads' heartbeat counters and the supervisor state (any thread; the
   /// systemd watchdog feeder in main).
   RealtimeHeartbeat heartbeat() const;

@@ -39,7 +39,7 @@ ServoLoop::ServoLoop(const model::Model& model, const robot::RobotConfig& robot,
                                      links.faults),
       pressure_check_(robot, PressureCheckSettings{settings.pressure_margin_Pa, settings.stuck_false_alarm_h,
                                                    pressure_lsb_Pa()}),
-      initial_gait_(cs.gait), expect_(bus.nodes().size(), true), emcy_seen_(bus.nodes().size(), 0),
+      initial_gait_(cs.gait), expect_(bus.nodes().size(), true), expect_all_(bus.nodes().size(), true), emcy_seen_(bus.nodes().size(), 0),
       boots_seen_(bus.nodes().size(), 0) {
   joint_node_.fill(-1);
   for (int i = 0; i < static_cast<int>(bus.map().nodes.size()); ++i)
@@ -188,10 +188,19 @@ void ServoLoop::check_health(double t_s, drivers::NodeHealth const* nodes, Healt
     }
     if (nh.emcy_count != emcy_seen_[i]) {
       emcy_seen_[i] = nh.emcy_count;
-      if (nh.last_emcy.error_code != 0x0000) h.emcy_node = static_cast<int>(i);
+      if (nh.last_emcy.error_code != 0x0000) {  // 0x0000: error reset, not a fault
+        last_emcy_tick_ = tick_;
+        emcy_node_ = static_cast<int>(i);
+        emcy_ = nh.last_emcy;
+      }
     }
   }
   h.rebooted_node = last_reboot_tick_ >= 0 && tick_ - last_reboot_tick_ < 100 ? reboot_node_ : -1;  // held 100 ms
+  if (last_emcy_tick_ >= 0 && tick_ - last_emcy_tick_ < 100) {  // held 100 ms (the EMCY inhibit time)
+    h.emcy_node = emcy_node_;
+    h.emcy_error_code = emcy_.error_code;
+    h.emcy_fault_code = emcy_.fault_code;
+  }
   const std::int64_t imu = bus_.imu_cycle();
   h.imu_stale = imu < 0 || static_cast<double>(tick_ - imu) * settings_.period_s > settings_.imu_max_age_s + 1e-9;
   const controller::SensorFrame& s = bus_.frame();
@@ -236,12 +245,22 @@ void ServoLoop::cyclic_step() {
   const double t = static_cast<double>(tick_) * dt;
   wait_for_command_stream(t);
 
+  // Lockstep time is the plant's: with no node left to answer (the plant gone, its bus off)
+  // there is none, so the tick falls back to the real-time clock instead of spinning: one SYNC
+  // per period of wall time, every node's reply waited for as on the real-time clock
+  // (feedback_timeout_s), so a plant that is back is heard (boot-ups) and followed again.
+  bool waiting_for_any = false;
+  for (const bool e : expect_) waiting_for_any = waiting_for_any || e;
+  const bool free_running = settings_.lockstep && !waiting_for_any;
+  if (free_running && last_cycle_start_ns_ > 0)
+    sleep_until_ns(last_cycle_start_ns_ + std::llround(settings_.period_s * 1e9));
+
   // SYNC and the nodes' replies.
   const std::int64_t cycle_start = monotonic_ns();
+  last_cycle_start_ns_ = cycle_start;
   bus_.start_cycle(tick_, t);
-  const std::int64_t deadline =
-      cycle_start + std::llround((settings_.lockstep ? settings_.lockstep_reply_timeout_s : settings_.feedback_timeout_s) * 1e9);
-  const bool complete = bus_.collect(deadline, expect_, &links_.stop);
+  const double wait_s = settings_.lockstep && !free_running ? settings_.lockstep_reply_timeout_s : settings_.feedback_timeout_s;
+  const bool complete = bus_.collect(cycle_start + std::llround(wait_s * 1e9), free_running ? expect_all_ : expect_, &links_.stop);
   if (settings_.lockstep) {
     // A node that missed a cycle is not waited for again until it answers (bounded lockstep).
     for (std::size_t i = 0; i < expect_.size(); ++i) expect_[i] = bus_.nodes()[i].missed_cycles == 0;

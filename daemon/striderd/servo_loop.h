@@ -8,7 +8,8 @@
 //     ServoStage (or the damping law, or valves disabled) -> leg commands on the bus.
 // Lockstep clock: the same steps; the tick starts as soon as the previous one ended (the
 // plant steps one period per SYNC), the servo waits for the THOC result released before this
-// tick, and, with timed commands, for the operator command stream to reach t.
+// tick, and, with timed commands, for the operator command stream to reach t. While no node
+// answers at all (the plant killed), ticks are paced by the real-time period instead.
 // Allocates in the constructor only; tick() is real-time safe.
 #include <array>
 #include <atomic>
@@ -123,15 +124,20 @@ class ServoLoop {
   controller::ActuatorCommand act_;
   OperatorCommand cmd_;                  ///< the command taking effect this tick
   std::vector<bool> expect_;             ///< nodes waited for this cycle
+  const std::vector<bool> expect_all_;   ///< every node (lockstep without a plant: probe them all)
   std::vector<std::uint64_t> emcy_seen_;
   std::vector<std::uint64_t> boots_seen_;  ///< per node, NodeHealth::reboots seen
   std::int64_t last_reboot_tick_ = -1;
   int reboot_node_ = -1;
+  std::int64_t last_emcy_tick_ = -1;     ///< tick of the latest EMCY with an error code
+  int emcy_node_ = -1;
+  protocol::EmcyMsg emcy_{};
   std::int64_t tick_ = 0;                ///< SYNC count (daemon time = tick_ x period)
   std::int64_t reset_tick_ = -1;         ///< tick of the last controller (re)start
   bool running_ = false;                 ///< controller stages running (since reset_tick_)
   bool nodes_started_ = false;
   std::int64_t startup_since_ns_ = 0, last_nmt_ns_ = 0;
+  std::int64_t last_cycle_start_ns_ = 0;  ///< monotonic start of the previous cyclic tick
   bool timed_stream_live_ = true;
   int mpc_failures_ = 0, thoc_failures_ = 0;
   std::int64_t last_mpc_status_tick_ = -1, last_thoc_status_tick_ = -1;

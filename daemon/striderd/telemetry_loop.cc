@@ -96,7 +96,7 @@ void TelemetryLoop::step() {
       const int n = reader_->take(in, 64);
       if (n <= 0) break;
       for (int i = 0; i < n; ++i) {
-        ++received_;
+        received_.fetch_add(1, std::memory_order_relaxed);
         OperatorCommand c;
         char why[160];
         const std::string& only = d_.options_.accept_sender;
@@ -107,16 +107,12 @@ void TelemetryLoop::step() {
         if (validate_command(in[i], limits_, c, why, sizeof why)) {
           pending_.push_back(c);
         } else {
-          ++rejected_;
-          FaultEvent e;
-          e.t_s = static_cast<double>(d_.servo_stats_.cycles.load()) * d_.config_.servo_period_s;
-          e.code = FaultCode::kCommandRejected;
-          std::snprintf(e.text, sizeof e.text, "%.127s", why);
-          report_fault(e, "command");
+          report_rejected(why);
         }
       }
       if (n < 64) break;
     }
+    flush_reject_window(monotonic_ns());
   }
   while (!pending_.empty() && d_.commands_.push(pending_.front())) pending_.pop_front();
 
@@ -158,15 +154,47 @@ void TelemetryLoop::publish_timing() {
   timing_writer_->write(m);
 }
 
+// One rejected command: counted always, reported one by one up to kRejectReportsPerS a second.
+void TelemetryLoop::report_rejected(const char* why) {
+  rejected_.fetch_add(1, std::memory_order_relaxed);
+  flush_reject_window(monotonic_ns());
+  if (++rejects_in_window_ > kRejectReportsPerS) {
+    rejects_unreported_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  FaultEvent e;
+  e.t_s = static_cast<double>(d_.servo_stats_.cycles.load()) * d_.config_.servo_period_s;
+  e.code = FaultCode::kCommandRejected;
+  std::snprintf(e.text, sizeof e.text, "%.127s", why);
+  report_fault(e, "command");
+}
+
+// At the end of a one-second window: one summary event for the rejects not reported in it.
+void TelemetryLoop::flush_reject_window(std::int64_t now_ns) {
+  if (now_ns - reject_window_ns_ < 1'000'000'000) return;
+  if (rejects_in_window_ > kRejectReportsPerS) {
+    FaultEvent e;
+    e.t_s = static_cast<double>(d_.servo_stats_.cycles.load()) * d_.config_.servo_period_s;
+    e.code = FaultCode::kCommandRejected;
+    std::snprintf(e.text, sizeof e.text, "%d more commands rejected in the last second (reported %d)",
+                  rejects_in_window_ - kRejectReportsPerS, kRejectReportsPerS);
+    report_fault(e, "command");
+  }
+  reject_window_ns_ = now_ns;
+  rejects_in_window_ = 0;
+}
+
 void TelemetryLoop::report_fault(const FaultEvent& e, const char* source) {
   if (e.code == FaultCode::kStateChange)
     std::fprintf(stderr, "striderd: t=%.3f s state %s\n", e.t_s, e.text);
   else
     std::fprintf(stderr, "striderd: t=%.3f s fault %s %s (source %d): %s\n", e.t_s, to_string(e.code),
                  e.active ? "raised" : "cleared", e.source, e.text);
-  if (fault_log_)
+  if (fault_log_) {
     std::fprintf(fault_log_, "%.4f,%s,%u,%d,%d,%s\n", e.t_s, source, static_cast<unsigned>(e.code), e.active ? 1 : 0,
                  e.source, e.text);
+    std::fflush(fault_log_);  // events are rare: each reaches the kernel at once (a SIGKILL loses none)
+  }
   if (fault_writer_ && e.code != FaultCode::kStateChange) {  // strider/faults carries faults only
     dds::FaultEventMsg m;
     m.t_s = e.t_s;

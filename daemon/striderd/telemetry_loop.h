@@ -7,6 +7,8 @@
 // (and writes it to LOG_DIR/striderd.csv); publishes strider/timing once a second. The only
 // thread that calls DDS. It may block and allocate: nothing real-time waits for it (the rings
 // are lock-free and drop when full, counted; docs/telemetry.md).
+#include <atomic>
+#include <cstdint>
 #include <cstdio>
 #include <deque>
 #include <memory>
@@ -35,13 +37,23 @@ class TelemetryLoop {
   /// One pass (also the final drain). Not real-time.
   void step();
 
-  std::uint64_t commands_received() const { return received_; }
-  std::uint64_t commands_rejected() const { return rejected_; }
+  /// Counters of the command intake; any thread (atomics written by the telemetry thread).
+  std::uint64_t commands_received() const { return received_.load(std::memory_order_relaxed); }
+  std::uint64_t commands_rejected() const { return rejected_.load(std::memory_order_relaxed); }
+  /// Rejected commands counted but not reported one by one (the flood limit).
+  std::uint64_t rejects_unreported() const { return rejects_unreported_.load(std::memory_order_relaxed); }
+
+  /// command_rejected events reported one by one per second; the rest of a flood are counted
+  /// and reported as one summary event per second (strider/faults is reliable, keep-all and
+  /// transient-local: every event stays in the writer's history).
+  static constexpr int kRejectReportsPerS = 10;
 
  private:
   void report_fault(const FaultEvent& e, const char* source);
   void write_log_row(const LogRecord& r);
   void publish_timing();
+  void report_rejected(const char* why);
+  void flush_reject_window(std::int64_t now_ns);
 
   Daemon& d_;
   CommandLimits limits_;
@@ -56,7 +68,10 @@ class TelemetryLoop {
   std::deque<OperatorCommand> pending_;
   std::FILE* csv_ = nullptr;
   std::FILE* fault_log_ = nullptr;
-  std::uint64_t received_ = 0, rejected_ = 0, ignored_ = 0;
+  std::atomic<std::uint64_t> received_{0}, rejected_{0}, rejects_unreported_{0};
+  std::uint64_t ignored_ = 0;
+  std::int64_t reject_window_ns_ = 0;    ///< start of the current one-second reject window
+  int rejects_in_window_ = 0;            ///< rejects seen in it (reported up to kRejectReportsPerS)
 };
 
 }  // namespace strider::daemon

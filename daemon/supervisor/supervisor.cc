@@ -115,9 +115,18 @@ const SupervisorOutput& Supervisor::update(double t_s, const HealthReport& h, co
             "actuator command not finite: sent as 0 (valve centred)");
   condition(t_s, FaultCode::kNodeRebooted, nodes_up && h.rebooted_node >= 0, h.rebooted_node,
             "node booted while running (state lost): starting it again");
-  if (h.emcy_node >= 0) event(t_s, FaultCode::kNodeEmcy, true, h.emcy_node, "node EMCY");
+  if (edge(FaultCode::kNodeEmcy, nodes_up && h.emcy_node >= 0)) {
+    char text[96];
+    if (h.emcy_node >= 0)
+      std::snprintf(text, sizeof text, "node EMCY 0x%04x (strider fault code %u)", static_cast<unsigned>(h.emcy_error_code),
+                    static_cast<unsigned>(h.emcy_fault_code));
+    else
+      std::snprintf(text, sizeof text, "node EMCY");
+    condition(t_s, FaultCode::kNodeEmcy, nodes_up && h.emcy_node >= 0, h.emcy_node, text);
+  }
   condition(t_s, FaultCode::kTxQueueFull, h.tx_queue_full, -1, "CAN TX queue full, frames dropped");
-  // Faults that force damping (a TX-queue drop or an EMCY is reported, not acted on by itself).
+  // Faults that force damping (a TX-queue drop is reported, not acted on by itself). An EMCY
+  // damps: the node reports a fault of its own and may no longer follow its set-points.
   constexpr std::uint32_t kDampingFaults =
       (1u << static_cast<unsigned>(FaultCode::kNodeSilent)) | (1u << static_cast<unsigned>(FaultCode::kNodeHeartbeatLost)) |
       (1u << static_cast<unsigned>(FaultCode::kImuStale)) |
@@ -125,7 +134,8 @@ const SupervisorOutput& Supervisor::update(double t_s, const HealthReport& h, co
       (1u << static_cast<unsigned>(FaultCode::kJointLimit)) | (1u << static_cast<unsigned>(FaultCode::kMpcFailed)) |
       (1u << static_cast<unsigned>(FaultCode::kThocFailed)) | (1u << static_cast<unsigned>(FaultCode::kBusOff)) |
       (1u << static_cast<unsigned>(FaultCode::kSensorStuck)) | (1u << static_cast<unsigned>(FaultCode::kPressureImplausible)) |
-      (1u << static_cast<unsigned>(FaultCode::kCommandNotFinite)) | (1u << static_cast<unsigned>(FaultCode::kNodeRebooted));
+      (1u << static_cast<unsigned>(FaultCode::kCommandNotFinite)) | (1u << static_cast<unsigned>(FaultCode::kNodeRebooted)) |
+      (1u << static_cast<unsigned>(FaultCode::kNodeEmcy));
   const bool faulted = (out_.active_faults & kDampingFaults) != 0;
 
   switch (out_.state) {

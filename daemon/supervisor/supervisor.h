@@ -40,7 +40,9 @@ struct HealthReport {
   int silent_node = -1;            ///< a node past safety.node_silent_periods
   const char* silent_reason = "";  ///< why its last frame was refused ("" if it sent none), static text
   int heartbeat_lost_node = -1;
-  int emcy_node = -1;              ///< a node that sent an EMCY error (not "error reset") this tick
+  int emcy_node = -1;              ///< a node that sent an EMCY error (not "error reset") within the last 100 ms
+  std::uint16_t emcy_error_code = 0; ///< its CiA 301 error code
+  std::uint8_t emcy_fault_code = 0;  ///< its strider fault code (docs/can-protocol.md)
   bool imu_stale = false;
   bool estimator_implausible = false;
   int joint_past_limit = -1;

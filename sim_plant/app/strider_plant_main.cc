@@ -68,6 +68,14 @@ answers on the CAN bus as the robot's valve nodes, foot motors and IMU would.
   --delay NODE[@T]    fault test: NODE's TPDO1 goes out one cycle late (after the next SYNC)
   --reboot NODE@T     fault test: NODE restarts at T (boot-up, then pre-operational until
                       the controller starts it again)
+  --no-heartbeat NODE[@T]  fault test: NODE stops its producer heartbeat (its TPDOs and
+                      EMCY still go out)
+  --emcy NODE@T:CODE[:FAULT]  fault test: at T, NODE sends one EMCY frame with CiA 301
+                      error code CODE (e.g. 0x7300 sensor), error register 0x01 and strider
+                      fault code FAULT (docs/can-protocol.md; default 0)
+  --kill-at T         fault test: at plant time T (after answering the SYNC before it) the
+                      plant flushes its truth log and SIGKILLs itself: a power cut of the robot
+                      (the buses and the hubs stay, nothing is sent on the way out)
   --pressure-offset NODE[@T]:PA  fault test: PA added to a valve node's chamber pressures
   --gyro-bias NODE[@T]:RADPS  fault test: RADPS added to the IMU's rate about its x axis
   --bus-off BUS@T:S   fault test: at plant time T every other node of CAN-map bus BUS (the
@@ -79,9 +87,10 @@ answers on the CAN bus as the robot's valve nodes, foot motors and IMU would.
 struct Args {
   std::string robot, bus, clock = "lockstep", scenario, truth, can_map;
   double duration_s = 0.0;
+  double kill_at_s = -1.0;                     ///< --kill-at; < 0: never
   std::uint64_t seed = 1;
   std::vector<std::string> silence, garbage;   ///< NODE or NODE@T_s (garbage: [:KIND])
-  std::vector<std::string> stuck, delay, reboot, pressure_offset, gyro_bias, bus_off;
+  std::vector<std::string> stuck, delay, reboot, pressure_offset, gyro_bias, bus_off, no_heartbeat, emcy;
   int priority = -1;                           ///< SCHED_FIFO priority; -1: 85 on the real-time clock, else 0
 };
 
@@ -103,6 +112,10 @@ Args parse(int argc, char** argv) {
     else if (k == "--can-map") a.can_map = v;
     else if (k == "--duration") a.duration_s = std::stod(v);
     else if (k == "--seed") a.seed = std::stoull(v);
+    else if (k == "--kill-at") {
+      a.kill_at_s = std::stod(v);
+      if (!(a.kill_at_s > 0.0)) throw std::invalid_argument("--kill-at: expected a plant time > 0 s, got " + v);
+    }
     else if (k == "--priority") {
       a.priority = std::stoi(v);
       if (a.priority < 0 || a.priority > 99) throw std::invalid_argument("--priority: expected 0..99, got " + v);
@@ -115,6 +128,8 @@ Args parse(int argc, char** argv) {
     else if (k == "--pressure-offset") a.pressure_offset.push_back(v);
     else if (k == "--gyro-bias") a.gyro_bias.push_back(v);
     else if (k == "--bus-off") a.bus_off.push_back(v);
+    else if (k == "--no-heartbeat") a.no_heartbeat.push_back(v);
+    else if (k == "--emcy") a.emcy.push_back(v);
     else throw std::invalid_argument("unknown option " + k + " (see --help)");
   }
   if (a.robot.empty() || a.bus.empty()) throw std::invalid_argument("--robot and --bus are required (see --help)");
@@ -135,8 +150,10 @@ struct TimedFault {
   std::string node;
   double t_s = 0.0;
   std::string what;
-  std::function<void(plant::NodeFault&)> apply;  ///< empty for a reboot
+  std::function<void(plant::NodeFault&)> apply;  ///< empty for a reboot or an EMCY
   bool reboot = false;
+  int emcy_code = -1;                             ///< >= 0: send one EMCY with this error code
+  std::uint8_t emcy_fault = 0;                    ///< its strider fault code
 };
 
 struct FaultSpec {
@@ -188,6 +205,23 @@ std::vector<TimedFault> node_faults(const Args& a, const protocol::CanMap& map) 
   flag("--silence", a.silence, "silenced", &plant::NodeFault::silent);
   flag("--stuck", a.stuck, "sensor values frozen", &plant::NodeFault::stuck);
   flag("--delay", a.delay, "TPDO1 one cycle late", &plant::NodeFault::delayed);
+  flag("--no-heartbeat", a.no_heartbeat, "producer heartbeat stopped", &plant::NodeFault::heartbeat_silent);
+  add("--emcy", a.emcy, true, [](const char* o, const std::string& spec, const FaultSpec& f, auto&, TimedFault& t) {
+    const auto colon = f.arg.find(':');
+    const std::string code = f.arg.substr(0, colon), fault = colon == std::string::npos ? "0" : f.arg.substr(colon + 1);
+    char* end = nullptr;
+    const unsigned long c = std::strtoul(code.c_str(), &end, 0);
+    if (code.empty() || !end || *end || c > 0xFFFF)
+      throw std::invalid_argument(std::string(o) + " " + spec + ": expected an error code 0..0xFFFF after ':', got '" + code + "'");
+    const unsigned long fc = std::strtoul(fault.c_str(), &end, 0);
+    if (fault.empty() || !end || *end || fc > 0xFF)
+      throw std::invalid_argument(std::string(o) + " " + spec + ": expected a fault code 0..255 after the error code, got '" + fault + "'");
+    t.emcy_code = static_cast<int>(c);
+    t.emcy_fault = static_cast<std::uint8_t>(fc);
+    char what[64];
+    std::snprintf(what, sizeof what, "EMCY 0x%04lx (fault code %lu)", c, fc);
+    t.what = what;
+  });
   add("--reboot", a.reboot, false, [](auto, auto&, const FaultSpec&, auto&, TimedFault& t) {
     t.what = "rebooted";
     t.reboot = true;
@@ -218,6 +252,10 @@ std::vector<TimedFault> node_faults(const Args& a, const protocol::CanMap& map) 
 void apply_fault(plant::DeviceEmulator& emu, const TimedFault& t) {
   if (t.reboot) {
     emu.reboot(t.node);
+    return;
+  }
+  if (t.emcy_code >= 0) {
+    emu.send_emcy(t.node, static_cast<std::uint16_t>(t.emcy_code), 0x01);  // error register: generic error
     return;
   }
   plant::NodeFault f = emu.fault(t.node);
@@ -336,6 +374,14 @@ int run(const Args& a) {
       return false;
     }
     emu.set_sensors(sim.sensors(), sim.truth().spool);
+    if (a.kill_at_s > 0.0 && sim.time_s() + 1e-9 >= a.kill_at_s) {
+      // Power cut: the nodes stop mid-cycle. The truth log is the test's record, not the
+      // robot's state, so it is flushed first; nothing else is sent or closed.
+      if (truth) truth->flush();
+      std::fprintf(stderr, "strider-plant: t = %.3f s: killed (SIGKILL)\n", sim.time_s());
+      std::fflush(stderr);
+      std::raise(SIGKILL);
+    }
     for (auto it = timed.begin(); it != timed.end();) {
       if (sim.time_s() + 1e-9 < it->t_s) {
         ++it;

@@ -288,6 +288,7 @@ void DeviceEmulator::service(double t_s) {
       for (std::size_t i = 0; i < nodes_.size(); ++i) {
         can::CanFrame f;
         if (map_.nodes[i].bus == b &&
+            !nodes_[i].fault.heartbeat_silent &&
             protocol::encode(protocol::HeartbeatMsg{nodes_[i].nmt}, map_.nodes[i].node_id, f) == protocol::CodecError::kOk &&
             outgoing(static_cast<int>(i), f))
           out_[n_out++] = f;
@@ -340,6 +341,14 @@ void DeviceEmulator::reboot(const std::string& node) {
   const int i = map_.find_node(node);
   if (i < 0) throw std::runtime_error("DeviceEmulator: no node '" + node + "'");
   reboot(i);
+}
+
+void DeviceEmulator::send_emcy(const std::string& node, std::uint16_t error_code, std::uint8_t error_register) {
+  const int i = map_.find_node(node);
+  if (i < 0) throw std::runtime_error("DeviceEmulator: no node '" + node + "'");
+  can::CanFrame f;
+  if (protocol::encode(protocol::EmcyMsg{error_code, error_register, 0}, map_.nodes[i].node_id, f) == protocol::CodecError::kOk)
+    send(i, f);
 }
 
 void DeviceEmulator::set_silent(const std::string& node, bool on) {

@@ -1,6 +1,6 @@
 #pragma once
 // Fault injection of one emulated CAN node (strider-plant --silence / --garbage / --stuck /
-// --delay / --pressure-offset / --gyro-bias; docs/safety.md lists what the daemon does).
+// --delay / --no-heartbeat / --pressure-offset / --gyro-bias; docs/safety.md lists what the daemon does).
 // Each fault corrupts what the node sends, never the plant's physics.
 #include <cstdint>
 #include <string>
@@ -27,6 +27,7 @@ struct NodeFault {
   GarbageKind garbage = GarbageKind::kNone;
   bool stuck = false;                     ///< sensor values frozen at the onset, counter advancing
   bool delayed = false;                   ///< each TPDO1 sent one cycle late (after the next SYNC)
+  bool heartbeat_silent = false;          ///< no producer heartbeat (PDOs, EMCY still sent)
   double pressure_offset_Pa = 0.0;        ///< added to both chamber pressures (valve nodes)
   double gyro_bias_x_radps = 0.0;         ///< IMU: added to the rate about the base x axis (a rate sensor fault)
 };

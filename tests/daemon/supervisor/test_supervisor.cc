@@ -111,6 +111,8 @@ TEST_F(SupervisorTest, EveryFaultDampsInTheSameTick) {
       {"pressure range", [](HealthReport& h) { h.pressure_joint = 6, h.pressure_Pa = 30e6; }, FaultCode::kPressureImplausible},
       {"command NaN", [](HealthReport& h) { h.command_not_finite = true; }, FaultCode::kCommandNotFinite},
       {"node reboot", [](HealthReport& h) { h.rebooted_node = 7; }, FaultCode::kNodeRebooted},
+      {"node EMCY", [](HealthReport& h) { h.emcy_node = 2, h.emcy_error_code = 0x7300, h.emcy_fault_code = 3; },
+       FaultCode::kNodeEmcy},
   };
   for (const Case& c : cases) {
     FaultRing ring;

@@ -30,3 +30,9 @@ if(TARGET striderd AND TARGET strider-plant)
     LIBS strider_hil strider_hil_test_util strider_supervisor LABELS hil fault TIMEOUT 900)
   add_dependencies(test_hil_faults_system striderd strider-plant)
 endif()
+if(TARGET striderd AND TARGET strider-plant)
+  # Plant and daemon killed and started again (the processes are the test's: hil_processes).
+  strider_add_test(NAME test_hil_restart SOURCES test_hil_restart.cc hil_processes.cc
+    LIBS strider_hil strider_hil_test_util strider_supervisor strider_dds strider_daemon_config LABELS hil fault TIMEOUT 900)
+  add_dependencies(test_hil_restart striderd strider-plant)
+endif()

@@ -29,6 +29,13 @@ HilOptions options(const std::string& suffix) {
   return o;
 }
 
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 std::vector<FaultLine> read_fault_log(const std::string& out_dir) {
   std::vector<FaultLine> v;
   std::ifstream in(out_dir + "/daemon/faults.log");

@@ -16,6 +16,9 @@ HilOptions options(const std::string& suffix = "");
 inline constexpr double kServoPeriod_s = 0.001;  ///< config/striderd.yaml threads.servo.period_s
 inline int code(daemon::FaultCode c) { return static_cast<int>(c); }
 
+/// The whole file as text ("" if unreadable).
+std::string read_text(const std::string& path);
+
 /// One line of DIR/daemon/faults.log: time, code name, raised or cleared, source, text.
 struct FaultLine {
   double t_s = 0.0;

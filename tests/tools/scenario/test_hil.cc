@@ -16,13 +16,6 @@
 namespace strider::scenario {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // The first `rows` rows of a CSV file without its wall-clock columns (names ending in _us:
 // solve times).
 std::string without_timing_columns(const std::string& path, std::size_t rows) {
@@ -102,7 +95,7 @@ disturbances:
   const HilResult ra = run_hil(sc, a), rb = run_hil(sc, b);
   ASSERT_EQ(ra.error, "");
   ASSERT_EQ(rb.error, "");
-  const std::string ta = slurp(a.out_dir + "/truth.csv"), tb = slurp(b.out_dir + "/truth.csv");
+  const std::string ta = test_hil::read_text(a.out_dir + "/truth.csv"), tb = test_hil::read_text(b.out_dir + "/truth.csv");
   ASSERT_GT(ta.size(), 100000u);
   EXPECT_TRUE(ta == tb) << "ground truth logs differ";
   // The daemon's log too, but for its solve times (wall clock), up to the plant's end (its
@@ -194,7 +187,7 @@ command:
   EXPECT_FALSE(r.run.log.empty()) << "the rows before the exit are kept";
   // The report is still written, naming the error.
   write_report(o.out_dir, sc, r.run, "hil", "lockstep", ReportExtras{r.transport, r.daemon_timing_json, r.error});
-  EXPECT_NE(slurp(o.out_dir + "/report.json").find("\"error\": \"striderd exited"), std::string::npos);
+  EXPECT_NE(test_hil::read_text(o.out_dir + "/report.json").find("\"error\": \"striderd exited"), std::string::npos);
 }
 
 }  // namespace

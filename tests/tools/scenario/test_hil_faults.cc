@@ -120,6 +120,29 @@ TEST(HilFaults, RebootedNodeDampsAndIsStartedAgainWhileTheRobotStaysDamped) {
   EXPECT_FALSE(silent) << "the node's feedback never came back after NMT start";
 }
 
+// Heartbeat loss alone: r_hip_roll stops its producer heartbeat (50 Hz, on plant times that
+// are multiples of 20 ms) and keeps sending its TPDOs. The daemon times it out after
+// can.node_heartbeat_timeout_s = 50 ms without one: the last heartbeat came 0..20 ms before
+// the onset, so 30..51 ms after it. No node_silent: its feedback never stopped.
+TEST(HilFaults, HeartbeatLossAloneDampsAfterTheHeartbeatTimeout) {
+  const auto log = run_node_fault(
+      {"--no-heartbeat", "r_hip_roll", "", FaultCode::kNodeHeartbeatLost, "heartbeat lost", 0.050 + 2 * kPeriod},
+      node_index("r_hip_roll"));
+  const double t = first_time(log, code(FaultCode::kNodeHeartbeatLost));
+  EXPECT_GE(t - kShortOnset, 0.030 - 1e-6) << "timed out before 50 ms without a heartbeat";
+  EXPECT_LT(first_time(log, code(FaultCode::kNodeSilent)), 0.0) << "its TPDOs went on: not a silent node";
+}
+
+// An EMCY frame (CiA 301 0x7300 sensor error, strider fault code 3 encoder fault) from a valve
+// node while walking: the node reports a fault of its own and may no longer follow its
+// set-points, so the daemon damps in the tick it arrives (as for a reboot, possibly the tick
+// before the onset step). The fault text carries the error and fault codes.
+TEST(HilFaults, EmcyFromANodeDampsInTheTickItArrives) {
+  run_node_fault({"--emcy", "l_hip_pitch", "0x7300:3", FaultCode::kNodeEmcy, "EMCY 0x7300 (strider fault code 3)", kPeriod,
+                  kPeriod},
+                 node_index("l_hip_pitch"));
+}
+
 // Garbage: the node keeps sending, every TPDO1 is refused (and counted) by RobotBus, and the
 // node counts as missing: node_silent after 3 cycles, its cause the codec's refusal.
 TEST(HilFaults, WrongDlcFramesCountAsMissingAndDamp) {
