@@ -255,7 +255,7 @@ void apply_fault(plant::DeviceEmulator& emu, const TimedFault& t) {
     return;
   }
   if (t.emcy_code >= 0) {
-    emu.send_emcy(t.node, static_cast<std::uint16_t>(t.emcy_code), 0x01);  // error register: generic error
+    emu.send_emcy(t.node, static_cast<std::uint16_t>(t.emcy_code), 0x01, t.emcy_fault);  // register 0x01: generic error
     return;
   }
   plant::NodeFault f = emu.fault(t.node);

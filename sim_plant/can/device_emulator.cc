@@ -343,11 +343,12 @@ void DeviceEmulator::reboot(const std::string& node) {
   reboot(i);
 }
 
-void DeviceEmulator::send_emcy(const std::string& node, std::uint16_t error_code, std::uint8_t error_register) {
+void DeviceEmulator::send_emcy(const std::string& node, std::uint16_t error_code, std::uint8_t error_register,
+                               std::uint8_t fault_code) {
   const int i = map_.find_node(node);
   if (i < 0) throw std::runtime_error("DeviceEmulator: no node '" + node + "'");
   can::CanFrame f;
-  if (protocol::encode(protocol::EmcyMsg{error_code, error_register, 0}, map_.nodes[i].node_id, f) == protocol::CodecError::kOk)
+  if (protocol::encode(protocol::EmcyMsg{error_code, error_register, fault_code}, map_.nodes[i].node_id, f) == protocol::CodecError::kOk)
     send(i, f);
 }
 

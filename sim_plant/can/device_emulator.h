@@ -75,9 +75,9 @@ class DeviceEmulator {
   /// Fault injection: the node restarts as after a power glitch (boot-up heartbeat, then
   /// pre-operational: no feedback until the controller starts it again).
   void reboot(const std::string& node);
-  /// Fault injection: node sends one EMCY frame (CiA 301) with this error code and error
-  /// register, as a node reporting an internal fault does.
-  void send_emcy(const std::string& node, std::uint16_t error_code, std::uint8_t error_register);
+  /// Fault injection: node sends one EMCY frame (CiA 301) with this error code, error
+  /// register and strider fault code, as a node reporting an internal fault does.
+  void send_emcy(const std::string& node, std::uint16_t error_code, std::uint8_t error_register, std::uint8_t fault_code);
 
   /// Feed the sensor readings and the valves' spool positions (LVDT, normalised) the next
   /// SYNC answers with (call after each plant step).

@@ -11,3 +11,10 @@ if(TARGET strider-plant)
     LIBS strider_daemon LABELS hil daemon deploy TIMEOUT 300)
   add_dependencies(test_service_notify strider-plant striderd)
 endif()
+if(TARGET strider-plant)
+  # A 10 kHz command flood beside the real-time servo (its latency compared within the run).
+  strider_add_test(NAME test_command_flood SOURCES test_command_flood.cc
+    LIBS strider_daemon strider_child_process LABELS hil daemon dds fault TIMEOUT 300)
+  add_dependencies(test_command_flood strider-plant dds_test_sender)
+  set_tests_properties(test_command_flood PROPERTIES RUN_SERIAL TRUE)
+endif()
