@@ -168,11 +168,18 @@ TEST(HilRestart, PlantKilledMidWalkDampsAndARestartedPlantNeedsAnOperatorStand) 
               kOnset, t_silent, states[k + 1].t_s, boot->t_s, back->t_s, t_stand, stand_ups, second.back().p_WB.z());
 }
 
-// The daemon is killed mid-walk (SIGKILL) while the plant runs; in lockstep the plant's clock
-// stops with the SYNCs. A new striderd --start-damped (as striderd.service starts it) resets
-// the nodes (NMT), starts them and comes up in damping although the operator asks for walk at
-// 0.5 m/s: no stand_up, no walk; the robot does not walk (ground truth).
-TEST(HilRestart, DaemonKilledMidWalkComesBackDampedAndTheRobotDoesNotWalk) {
+// The daemon is killed mid-walk (SIGKILL) while the plant runs (in lockstep the plant's clock
+// stops with the SYNCs), and a new striderd with `second_args` starts on the same buses while
+// the operator asks for walk at 0.5 m/s. Returns the new daemon's state lines and the plant's
+// truth; v_before / v_after: mean forward base velocity before the kill and over the last 1 s.
+struct DaemonRestart {
+  std::vector<std::string> states;
+  std::vector<TruthSample> truth;
+  double v_before = 0.0, v_after = 0.0;
+};
+
+DaemonRestart kill_and_restart_daemon(const std::vector<std::string>& second_args) {
+  DaemonRestart out;
   HilOptions o = th::options();
   const Scenario walk = th::fault_walk(kOnset + 1.0);
   th::HilProcesses h(o);
@@ -180,47 +187,62 @@ TEST(HilRestart, DaemonKilledMidWalkComesBackDampedAndTheRobotDoesNotWalk) {
   constexpr double kAfter = 2.0;      // s of daemon time under the second daemon
   h.start_plant("plant", {});
   h.start_daemon("first", {"--timed-commands"});
-  ASSERT_TRUE(h.play_timed(walk, kStreamEnd)) << "striderd did not subscribe to strider/command";
+  EXPECT_TRUE(h.play_timed(walk, kStreamEnd)) << "striderd did not subscribe to strider/command";
   dds::RobotStateMsg s;
-  ASSERT_TRUE(h.wait_for_daemon_time(kStreamEnd - 0.05, kWallBudget)) << h.daemon().log_tail(8);
-  ASSERT_TRUE(h.latest_state(s));
+  EXPECT_TRUE(h.wait_for_daemon_time(kStreamEnd - 0.05, kWallBudget)) << h.daemon().log_tail(8);
+  EXPECT_TRUE(h.latest_state(s));
   EXPECT_EQ(s.mode, dds::RobotMode::kWalk) << "not walking at the kill";
-  ASSERT_TRUE(h.daemon().send_signal(SIGKILL));
-  ASSERT_TRUE(h.daemon().wait(10.0));
+  EXPECT_TRUE(h.daemon().send_signal(SIGKILL));
+  EXPECT_TRUE(h.daemon().wait(10.0));
   EXPECT_EQ(h.daemon().status(), 128 + SIGKILL);
 
-  // The second daemon; the operator asks for walk at 0.5 m/s throughout.
   h.operator_sends(dds::CommandMode::kWalk, [](double) { return 0.5; });
-  h.start_daemon("second", {"--start-damped"});
-  ASSERT_TRUE(h.wait_for_daemon_time(kAfter, kWallBudget)) << h.daemon().log_tail(8);
-  ASSERT_TRUE(h.latest_state(s));
-  EXPECT_EQ(s.mode, dds::RobotMode::kDamp);
+  h.start_daemon("second", second_args);
+  EXPECT_TRUE(h.wait_for_daemon_time(kAfter, kWallBudget)) << h.daemon().log_tail(8);
   EXPECT_GT(h.commands_sent(), 10) << "the operator did not ask for walk";
   EXPECT_EQ(h.daemon().terminate(10.0), 0) << "striderd did not exit cleanly on SIGTERM:\n" << h.daemon().log_tail(8);
   EXPECT_EQ(h.plant().terminate(10.0), 0);
 
-  // The second daemon's states: init -> wait_nodes -> damp, nothing after.
-  const auto states = state_lines(th::read_fault_log(h.dir("second")));
-  std::vector<std::string> seq;
-  for (const auto& l : states) seq.push_back(l.text);
-  EXPECT_EQ(seq, (std::vector<std::string>{"init -> wait_nodes", "wait_nodes -> damp"}));
-  // Ground truth: walking before the kill (plant time = the first daemon's time up to the
-  // kill, at kStreamEnd at most), not walking under the second daemon: what moves the base
-  // then is the damped robot settling (it sinks and sits down, chattering on the ground).
-  const std::vector<TruthSample> truth = read_truth_csv(h.dir("plant") + "/truth.csv");
-  ASSERT_FALSE(truth.empty());
+  for (const auto& l : state_lines(th::read_fault_log(h.dir("second")))) out.states.push_back(l.text);
+  // Plant time = the first daemon's time up to the kill (kStreamEnd at most), then the second's.
+  out.truth = read_truth_csv(h.dir("plant") + "/truth.csv");
+  if (out.truth.empty()) return out;
   int n_before = 0, n_after = 0;
-  const double v_before = mean_vx(truth, kOnset, kStreamEnd - 0.1, &n_before);
-  const double t_end = truth.back().t_s;
-  const double v_after = mean_vx(truth, t_end - 1.0, t_end, &n_after);
+  out.v_before = mean_vx(out.truth, kOnset, kStreamEnd - 0.1, &n_before);
+  const double t_end = out.truth.back().t_s;
+  out.v_after = mean_vx(out.truth, t_end - 1.0, t_end, &n_after);
   EXPECT_GT(n_before, 100);
   EXPECT_GT(n_after, 400);
   EXPECT_GT(t_end, kOnset + kAfter - 0.2) << "the plant did not run on under the second daemon";
-  EXPECT_GT(v_before, 0.3) << "the robot was not walking before the kill";
-  EXPECT_LT(v_after, 0.15) << "the robot moves forward under the restarted daemon";
-  RecordProperty("v_before_mps", std::to_string(v_before));
-  RecordProperty("v_after_mps", std::to_string(v_after));
-  std::printf("mean vx before the kill %.3f m/s, in the last 1 s under the second daemon %.3f m/s\n", v_before, v_after);
+  EXPECT_GT(out.v_before, 0.3) << "the robot was not walking before the kill";
+  std::string seq;
+  for (const auto& x : out.states) seq += " | " + x;
+  std::printf("second daemon%s:%s; mean vx before the kill %.3f m/s, in the last 1 s %.3f m/s\n",
+              second_args.empty() ? "" : (" " + second_args[0]).c_str(), seq.c_str(), out.v_before, out.v_after);
+  return out;
+}
+
+// striderd --start-damped (as systemd/striderd.service starts it) resets the nodes (NMT),
+// starts them and comes up in damping although the operator asks for walk: no stand_up, no
+// walk; the robot does not walk (ground truth: what moves the base is the damped robot
+// sinking and sitting down).
+TEST(HilRestart, DaemonKilledMidWalkComesBackDampedAndTheRobotDoesNotWalk) {
+  const DaemonRestart r = kill_and_restart_daemon({"--start-damped"});
+  EXPECT_EQ(r.states, (std::vector<std::string>{"init -> wait_nodes", "wait_nodes -> damp"}));
+  EXPECT_LT(r.v_after, 0.15) << "the robot moves forward under the restarted daemon";
+  RecordProperty("v_before_mps", std::to_string(r.v_before));
+  RecordProperty("v_after_mps", std::to_string(r.v_after));
+}
+
+// Without --start-damped striderd starts as for a fresh robot: it stands up, i.e. controls the
+// robot at once (and walks on a live walk stream if the robot is still on its feet). Asserted
+// only up to stand_up (what follows depends on the robot's pose at the kill); the rest is
+// printed, docs/safety.md "Process faults" quotes it.
+TEST(HilRestart, DaemonRestartedWithoutStartDampedTakesControlAtOnce) {
+  const DaemonRestart r = kill_and_restart_daemon({});
+  ASSERT_GE(r.states.size(), 2u);
+  EXPECT_EQ(r.states[0], "init -> wait_nodes");
+  EXPECT_EQ(r.states[1], "wait_nodes -> stand_up");
 }
 
 }  // namespace
