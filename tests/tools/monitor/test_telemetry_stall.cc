@@ -99,7 +99,10 @@ TEST(TelemetryStall, StalledSubscribersLeaveTheServoLatencyUnchanged) {
   ASSERT_TRUE(rig.pump_until(30.0, [&] { return rig.timing.size() >= tb2 + 4; })) << rig.error();
   const double b1 = rig.timing.back().t_s;
   for (auto& c : stalled) EXPECT_EQ(proc_state(c.pid()), 'T') << c.name() << " was not stopped";
-  EXPECT_GT(rig.faults.size(), faults_before + 50) << "the rejected commands did not reach strider/faults";
+  // 50 rejected commands a second, reported one by one for the first 10 of each second plus
+  // one summary (TelemetryLoop::kRejectReportsPerS): about 11 events a second on the reliable
+  // topic over the 4 windows.
+  EXPECT_GT(rig.faults.size(), faults_before + 30) << "the rejected commands did not reach strider/faults";
   for (auto& c : stalled) c.send_signal(SIGKILL);
   faults.send_signal(SIGKILL);
 
