@@ -123,13 +123,15 @@ TEST(HilFaults, RebootedNodeDampsAndIsStartedAgainWhileTheRobotStaysDamped) {
 // Heartbeat loss alone: r_hip_roll stops its producer heartbeat (50 Hz, on plant times that
 // are multiples of 20 ms) and keeps sending its TPDOs. The daemon times it out after
 // can.node_heartbeat_timeout_s = 50 ms without one: the last heartbeat came 0..20 ms before
-// the onset, so 30..51 ms after it. No node_silent: its feedback never stopped.
+// the onset, so 30..51 ms after it (one tick earlier when the heartbeat, sent as the plant
+// steps, reaches the daemon still collecting the previous tick). No node_silent: its feedback
+// never stopped.
 TEST(HilFaults, HeartbeatLossAloneDampsAfterTheHeartbeatTimeout) {
   const auto log = run_node_fault(
       {"--no-heartbeat", "r_hip_roll", "", FaultCode::kNodeHeartbeatLost, "heartbeat lost", 0.050 + 2 * kPeriod},
       node_index("r_hip_roll"));
   const double t = first_time(log, code(FaultCode::kNodeHeartbeatLost));
-  EXPECT_GE(t - kShortOnset, 0.030 - 1e-6) << "timed out before 50 ms without a heartbeat";
+  EXPECT_GE(t - kShortOnset, 0.030 - kPeriod - 1e-6) << "timed out before 50 ms without a heartbeat";
   EXPECT_LT(first_time(log, code(FaultCode::kNodeSilent)), 0.0) << "its TPDOs went on: not a silent node";
 }
 
