@@ -76,7 +76,7 @@ class Daemon {
   /// The servo thread's counters and histograms (atomics: any thread may read them; tests take
   /// a phase's latency histogram as the difference of two reads).
   const ThreadStats& servo_stats() const { return servo_stats_; }
-  /// Operator commands the intake received / rejected (any thread; 0 without DDS or before start).
+  /// Operator commands the intake received / rejected (any thread until join(); 0 without DDS).
   std::uint64_t commands_received() const;
   std::uint64_t commands_rejected() const;
   /// The real-time threads' heartbeat counters and the supervisor state (any thread; the
