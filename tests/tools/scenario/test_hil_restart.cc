@@ -55,7 +55,8 @@ double mean_vx(const std::vector<TruthSample>& truth, double t0, double t1, int*
 // that tick. A new plant on the same buses boots its nodes: the daemon sees boot-ups of nodes
 // that were operational (node_rebooted), starts them again, their feedback returns, and it
 // stays damped although the operator asks for walk. Leaving damping takes an explicit
-// operator stand: damp -> stand_up -> stand.
+// operator stand; on the restarted robot, which has sat down under damping by then, the
+// controller's plausibility checks refuse it at once: damp -> stand_up -> damp.
 TEST(HilRestart, PlantKilledMidWalkDampsAndARestartedPlantNeedsAnOperatorStand) {
   HilOptions o = th::options();
   const Scenario walk = th::fault_walk(kOnset + 1.0);
