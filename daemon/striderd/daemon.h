@@ -45,7 +45,8 @@ struct DaemonOptions {
   int dds_domain = -1;          ///< -1 = config's dds.domain_id
   std::string controller_yaml;  ///< "" = config's controller file
   std::string accept_sender;    ///< "" = commands from any sender; else only this sender_id (test runs)
-  bool start_damped = false;    ///< nodes up -> damp, an operator stand stands up (systemd unit: restarts)
+  bool start_damped = false;    ///< nodes up -> damp, an operator stand stands up (the striderd CLI's default;
+                                ///< false here stands up at once: in-process tests on a fresh plant)
 };
 
 /// Timing of the daemon's threads (report.json "timing").

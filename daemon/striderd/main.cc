@@ -37,10 +37,15 @@ operator commands on DDS strider/command.
   --dds-domain N       DDS domain id, overriding the config's dds.domain_id
   --accept-sender ID   take operator commands only from this sender_id (test runs
                        sharing a DDS domain); default: any sender
-  --no-dds             no DDS (no operator commands: the robot stands)
-  --start-damped       once the nodes are up, damp instead of standing up: only an
-                       operator stand (DDS strider/command) stands the robot up
-                       (the systemd unit: a restart never resumes walking)
+  --no-dds             no DDS (no operator commands; with --auto-stand the robot
+                       stands, without it it stays damped)
+  --start-damped       the default: once the nodes are up, damp; only an operator
+                       stand (DDS strider/command) stands the robot up, so a daemon
+                       started again mid-walk never resumes walking (the systemd unit)
+  --auto-stand         once the nodes are up, stand up at once from the robot's
+                       current pose, without an operator stand: only for a robot
+                       known to be at its start pose, e.g. a fresh strider-plant
+                       (strider-scenario --mode hil passes it)
   --duration S         stop after S seconds of daemon time (default: until signalled)
   --check              real-time readiness check of this host for this config and
                        exit (1 if a required item fails): kernel preemption model,
@@ -64,6 +69,7 @@ void on_signal(int) { g_stop = 1; }
 int main(int argc, char** argv) {
   std::string config_path;
   daemon::DaemonOptions opt;
+  opt.start_damped = true;  // a daemon started by hand or again after a crash must not move the robot
   double duration_s = 0.0;
   bool check = false, json = false;
   daemon::check::ReadinessOptions check_opt;
@@ -82,8 +88,8 @@ int main(int argc, char** argv) {
         (k == "--check" ? check : json) = true;
         continue;
       }
-      if (k == "--start-damped") {
-        opt.start_damped = true;
+      if (k == "--start-damped" || k == "--auto-stand") {
+        opt.start_damped = k == "--start-damped";
         continue;
       }
       if (k == "--no-dds") {

@@ -30,7 +30,7 @@ struct SupervisorSettings {
   double boot_timeout_s = 5.0;   ///< every node must boot within this (else kBootTimeout, retried)
   double height_m = 0.75;        ///< commanded base height
   bool start_damped = false;     ///< nodes up -> damp (not stand_up): an operator stand is needed to stand
-                                 ///< (striderd --start-damped, systemd/striderd.service: a restart never resumes walking)
+                                 ///< (striderd's default, --start-damped; --auto-stand clears it: a restart never resumes walking)
 };
 
 /// Fault conditions seen by the servo loop this tick (index -1 / false: none).

@@ -56,7 +56,8 @@ def main():
         procs.append(spawn([os.path.join(bin_dir, "strider-plant"), "--robot", os.path.join(ROOT, "config/robot/strider.yaml"),
                             "--bus", bus, "--clock", "realtime"], "plant"))
         procs.append(spawn([os.path.join(bin_dir, "striderd"), "--config", os.path.join(ROOT, "config/striderd.yaml"),
-                            "--bus", bus, "--clock", "realtime", "--dds-domain", str(domain), "--log-dir", work],
+                            "--bus", bus, "--clock", "realtime", "--dds-domain", str(domain), "--log-dir", work,
+                            "--auto-stand"],
                            "striderd"))
         mon = os.path.join(bin_dir, "strider-monitor")
         up = subprocess.run([mon, "--once", "--json", "--timeout", "60"] + dds, capture_output=True, text=True)

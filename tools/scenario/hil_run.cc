@@ -205,7 +205,9 @@ HilResult run_hil(const Scenario& sc, const HilOptions& opt) {
   plant_argv.insert(plant_argv.end(), opt.plant_args.begin(), opt.plant_args.end());
   std::vector<std::string> daemon_argv = {opt.bin_dir + "/striderd", "--config", opt.daemon_config, "--bus", bus,
                                           "--clock", clock, "--log-dir", ddir, "--dds-domain", std::to_string(domain),
-                                          "--accept-sender", sender};
+                                          "--accept-sender", sender,
+                                          // a fresh plant starts at the stand-up pose: stand at once
+                                          "--auto-stand"};
   if (!opt.realtime) daemon_argv.push_back("--timed-commands");
   if (!opt.controller_yaml.empty()) daemon_argv.insert(daemon_argv.end(), {"--controller", opt.controller_yaml});
   daemon_argv.insert(daemon_argv.end(), opt.daemon_args.begin(), opt.daemon_args.end());

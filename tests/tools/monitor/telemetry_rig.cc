@@ -47,7 +47,7 @@ TelemetryRig::TelemetryRig(const RigOptions& o)
   daemon_ = std::make_unique<scenario::ChildProcess>(
       std::vector<std::string>{::strider::test::binary_path("bin/striderd"), "--config",
                                ::strider::test::source_path("config/striderd.yaml"), "--bus", bus, "--clock", o.clock,
-                               "--dds-domain", std::to_string(domain_), "--accept-sender", sender_, "--log-dir",
+                               "--dds-domain", std::to_string(domain_), "--accept-sender", sender_, "--auto-stand", "--log-dir",
                                dir_ + "/daemon"},
       dir_ + "/striderd.log");
   dds::DdsSettings s;

@@ -62,7 +62,7 @@ TEST(HilRestart, PlantKilledMidWalkDampsAndARestartedPlantNeedsAnOperatorStand) 
   const Scenario walk = th::fault_walk(kOnset + 1.0);
   th::HilProcesses h(o);
   h.start_plant("first", {"--kill-at", std::to_string(kOnset)});
-  h.start_daemon("run", {"--timed-commands"});
+  h.start_daemon("run", {"--timed-commands", "--auto-stand"});
   ASSERT_TRUE(h.play_timed(walk, kOnset + 0.1)) << "striderd did not subscribe to strider/command";
   const std::string run = h.dir("run");
 
@@ -187,7 +187,7 @@ DaemonRestart kill_and_restart_daemon(const std::vector<std::string>& second_arg
   constexpr double kStreamEnd = 1.6;  // s: the first daemon's timed walk (it waits there for more)
   constexpr double kAfter = 2.0;      // s of daemon time under the second daemon
   h.start_plant("plant", {});
-  h.start_daemon("first", {"--timed-commands"});
+  h.start_daemon("first", {"--timed-commands", "--auto-stand"});
   EXPECT_TRUE(h.play_timed(walk, kStreamEnd)) << "striderd did not subscribe to strider/command";
   dds::RobotStateMsg s;
   EXPECT_TRUE(h.wait_for_daemon_time(kStreamEnd - 0.05, kWallBudget)) << h.daemon().log_tail(8);
@@ -223,24 +223,25 @@ DaemonRestart kill_and_restart_daemon(const std::vector<std::string>& second_arg
   return out;
 }
 
-// striderd --start-damped (as systemd/striderd.service starts it) resets the nodes (NMT),
-// starts them and comes up in damping although the operator asks for walk: no stand_up, no
-// walk; the robot does not walk (ground truth: what moves the base is the damped robot
-// sinking and sitting down).
+// striderd started again (by hand, with its defaults) resets the nodes (NMT), starts them and
+// comes up in damping although the operator asks for walk: no stand_up, no walk; the robot
+// does not walk (ground truth: what moves the base is the damped robot sinking and sitting
+// down). systemd/striderd.service passes --start-damped, the same as the default.
 TEST(HilRestart, DaemonKilledMidWalkComesBackDampedAndTheRobotDoesNotWalk) {
-  const DaemonRestart r = kill_and_restart_daemon({"--start-damped"});
+  const DaemonRestart r = kill_and_restart_daemon({});
   EXPECT_EQ(r.states, (std::vector<std::string>{"init -> wait_nodes", "wait_nodes -> damp"}));
   EXPECT_LT(r.v_after, 0.15) << "the robot moves forward under the restarted daemon";
   RecordProperty("v_before_mps", std::to_string(r.v_before));
   RecordProperty("v_after_mps", std::to_string(r.v_after));
 }
 
-// Without --start-damped striderd starts as for a fresh robot: it stands up, i.e. controls the
-// robot at once (and walks on a live walk stream if the robot is still on its feet). Asserted
-// only up to stand_up (what follows depends on the robot's pose at the kill); the rest is
-// printed, docs/safety.md "Process faults" quotes it.
-TEST(HilRestart, DaemonRestartedWithoutStartDampedTakesControlAtOnce) {
-  const DaemonRestart r = kill_and_restart_daemon({});
+// With --auto-stand (for a robot known to be at its start pose, e.g. a fresh plant) striderd
+// stands up at once, i.e. controls the robot (and walks on a live walk stream if the robot is
+// still on its feet): what the option must not be used for. Asserted only up to stand_up
+// (what follows depends on the robot's pose at the kill); the rest is printed, docs/safety.md
+// "Process faults" quotes it.
+TEST(HilRestart, DaemonRestartedWithAutoStandTakesControlAtOnce) {
+  const DaemonRestart r = kill_and_restart_daemon({"--auto-stand"});
   ASSERT_GE(r.states.size(), 2u);
   EXPECT_EQ(r.states[0], "init -> wait_nodes");
   EXPECT_EQ(r.states[1], "wait_nodes -> stand_up");
