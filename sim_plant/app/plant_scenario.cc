@@ -1,6 +1,7 @@
 #include "sim_plant/app/plant_scenario.h"
 
 #include <limits>
+#include <numbers>
 
 namespace strider::plant {
 namespace {
@@ -27,10 +28,22 @@ PlantScenario read_plant_scenario(yaml::MapReader& root) {
   yaml::MapReader p = root.optional_map("plant");
   s.actuator = p.optional_one_of("actuator", {"hydraulic", "ideal"}, "hydraulic") == "ideal" ? ActuatorKind::kIdeal
                                                                                              : ActuatorKind::kHydraulic;
-  s.base_mass_scale = p.optional_number("base_mass_scale", yaml::Range{0.5, 2.0, true, false},
-                                        "a mass factor in (0.5, 2]", s.base_mass_scale);
-  s.friction = p.optional_number("friction", yaml::Range{0.0, 2.0, true, false}, "a friction coefficient in (0, 2]",
-                                 s.friction);
+  PlantVariation& v = s.variation;
+  v.base_mass_scale = p.optional_number("base_mass_scale", yaml::Range{0.5, 2.0, true, false},
+                                        "a mass factor in (0.5, 2]", v.base_mass_scale);
+  v.friction = p.optional_number("friction", yaml::Range{0.0, 2.0, true, false}, "a friction coefficient in (0, 2]",
+                                 v.friction);
+  v.extra_sensor_latency_s = 1e-3 * p.optional_number("extra_sensor_latency_ms", 0.0, 20.0,
+                                                      "an added sensor latency in [0, 20] ms", 0.0);
+  v.valve_bandwidth_scale = p.optional_number("valve_bandwidth_scale", 0.1, 2.0, "a bandwidth factor in [0.1, 2]",
+                                              v.valve_bandwidth_scale);
+  v.supply_pressure_scale = p.optional_number("supply_pressure_scale", 0.3, 1.5,
+                                              "a supply pressure factor in [0.3, 1.5]", v.supply_pressure_scale);
+  constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+  v.imu_roll_bias_rad =
+      kRadPerDeg * p.optional_number("imu_roll_bias_deg", -10.0, 10.0, "a mounting error in [-10, 10] degrees", 0.0);
+  v.imu_pitch_bias_rad =
+      kRadPerDeg * p.optional_number("imu_pitch_bias_deg", -10.0, 10.0, "a mounting error in [-10, 10] degrees", 0.0);
   s.seed = p.optional_integer<std::uint32_t>("seed", 0, std::numeric_limits<std::uint32_t>::max(), s.seed);
   p.finish();
 

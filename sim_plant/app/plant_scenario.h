@@ -23,11 +23,19 @@ struct ScenarioDisturbance {
   std::optional<Eigen::Vector3d> point_B_m;              ///< application point in B; absent: the base CoM
 };
 
-/// `plant:` {actuator, base_mass_scale, friction, seed} (each optional) and `disturbances:`.
+/// `plant:` (every key optional; docs/plant.md "Plant variations"):
+///   actuator                 hydraulic | ideal
+///   seed                     sensor-noise seed
+///   base_mass_scale          base link mass and inertia factor, (0.5, 2]
+///   friction                 ground Coulomb friction coefficient, (0, 2]
+///   extra_sensor_latency_ms  added to every sensor's latency, ms, [0, 20]
+///   valve_bandwidth_scale    servo-valve spool bandwidth factor, [0.1, 2]
+///   supply_pressure_scale    hydraulic supply pressure factor, [0.3, 1.5]
+///   imu_roll_bias_deg, imu_pitch_bias_deg   IMU mounting error, degrees, [-10, 10]
+/// and `disturbances:`.
 struct PlantScenario {
   ActuatorKind actuator = ActuatorKind::kHydraulic;  ///< hydraulic | ideal
-  double base_mass_scale = 1.0;                      ///< base link mass and inertia factor, (0.5, 2]
-  double friction = 0.6;                             ///< ground Coulomb friction, (0, 2]
+  PlantVariation variation;                          ///< the plant-only differences from the nominal robot
   std::uint32_t seed = 1;                            ///< sensor-noise seed
   std::vector<ScenarioDisturbance> disturbances;
 };

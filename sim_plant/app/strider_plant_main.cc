@@ -45,7 +45,10 @@ answers on the CAN bus as the robot's valve nodes, foot motors and IMU would.
                       wall clock (CLOCK_MONOTONIC, absolute sleeps) from the first
                       SYNC on (before it the plant only answers NMT)
   --scenario FILE     scenario YAML: uses its `plant:` overrides (actuator
-                      hydraulic|ideal, base_mass_scale, friction; seed is checked,
+                      hydraulic|ideal and the plant variations of docs/plant.md:
+                      base_mass_scale, friction, extra_sensor_latency_ms,
+                      valve_bandwidth_scale, supply_pressure_scale,
+                      imu_roll_bias_deg, imu_pitch_bias_deg; seed is checked,
                       the noise seed is --seed's) and its `disturbances:` ({t0, t1,
                       force_N: [x, y, z], point_B: [x, y, z]}, world frame, at the
                       base CoM unless point_B is given); both checked strictly,
@@ -267,8 +270,7 @@ int run(const Args& a) {
   if (!a.scenario.empty()) {
     scenario = plant::load_plant_scenario(a.scenario);
     opt.actuator = scenario.actuator;
-    opt.base_mass_scale = scenario.base_mass_scale;
-    opt.friction = scenario.friction;
+    opt.variation = scenario.variation;
   }
   opt.seed = a.seed;  // the noise seed is --seed's (the scenario runner passes plant.seed there)
 

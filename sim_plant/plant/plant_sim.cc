@@ -29,26 +29,25 @@ int joint_id(const mjModel* m, std::string_view name, const std::string& urdf) {
 }  // namespace
 
 void PlantSim::configure(const robot::RobotConfig& robot, const PlantOptions& options) {
-  robot_ = robot;
+  robot_ = vary_robot(robot, options.variation);  // checks the variation
   options_ = options;
+  const PlantVariation& var = options.variation;
   const double ratio = options.servo_period_s / options.timestep_s;
   if (options.timestep_s <= 0.0 || options.timestep_s > 0.0005 + 1e-12)
     throw std::runtime_error("PlantOptions.timestep_s: expected 0 < timestep <= 0.0005 s");
   if (std::abs(ratio - std::round(ratio)) > 1e-9)
     throw std::runtime_error("PlantOptions.servo_period_s: expected an integer multiple of timestep_s");
-  if (options.base_mass_scale <= 0.0 || options.friction <= 0.0)
-    throw std::runtime_error("PlantOptions: base_mass_scale and friction must be positive");
 
   // MuJoCo model: URDF + floor; solver settings set on the compiled model.
   FloatingModelOptions fm;
   fm.world_xml = R"(<geom name="floor" type="plane" size="0 0 1" pos="0 0 0"/>)";
-  model_ = load_floating_model(robot.urdf_path, fm);
+  model_ = load_floating_model(robot_.urdf_path, fm);
   mjModel* m = model_.get();
   m->opt.timestep = options.timestep_s;
   m->opt.integrator = mjINT_IMPLICIT;
   if (!options.gravity) m->opt.gravity[0] = m->opt.gravity[1] = m->opt.gravity[2] = 0.0;
   for (int g = 0; g < m->ngeom; ++g) {
-    m->geom_friction[3 * g + 0] = options.friction;
+    m->geom_friction[3 * g + 0] = var.friction;
     m->geom_friction[3 * g + 1] = 0.005;   // torsional, m
     m->geom_friction[3 * g + 2] = 0.0001;  // rolling, m
     m->geom_condim[g] = 3;
@@ -60,8 +59,8 @@ void PlantSim::configure(const robot::RobotConfig& robot, const PlantOptions& op
   // Base link = body of the free joint.
   const int free_jnt = mj_name2id(m, mjOBJ_JOINT, "root");
   base_body_ = m->jnt_bodyid[free_jnt];
-  m->body_mass[base_body_] *= options.base_mass_scale;
-  for (int k = 0; k < 3; ++k) m->body_inertia[3 * base_body_ + k] *= options.base_mass_scale;
+  m->body_mass[base_body_] *= var.base_mass_scale;
+  for (int k = 0; k < 3; ++k) m->body_inertia[3 * base_body_ + k] *= var.base_mass_scale;
 
   // Joint addresses, ankle damping, foot contact geoms (toe = forward sphere).
   for (int i = 0; i < kNumHydraulic; ++i) {
@@ -96,7 +95,7 @@ void PlantSim::configure(const robot::RobotConfig& robot, const PlantOptions& op
   hydraulic_.clear();
   hydraulic_.reserve(kNumHydraulic);
   for (int i = 0; i < kNumHydraulic; ++i) {
-    const auto& a = robot.actuators[i];
+    const auto& a = robot_.actuators[i];  // valve bandwidth and supply pressure as varied
     hydraulic_.emplace_back(a, options.hydraulic_substep_s);
     ideal_[i] = LaggedTorqueSource(a.limits.effort_Nm, a.ideal_time_constant_s);
   }
@@ -105,7 +104,7 @@ void PlantSim::configure(const robot::RobotConfig& robot, const PlantOptions& op
     foot_motor_[i] = LaggedTorqueSource(std::min(f.max_torque_Nm, f.limits.effort_Nm), f.time_constant_s,
                                         f.max_velocity_rad_s);
   }
-  sensors_.emplace(robot.sensors, options.seed, options.sensor_noise);
+  sensors_.emplace(robot_.sensors, options.seed, options.sensor_noise, var.imu_mount_BI());
   compute_standing_pose();
   reset();
 }

@@ -35,7 +35,8 @@ class PlantSim {
   PlantSim(const PlantSim&) = delete;
   PlantSim& operator=(const PlantSim&) = delete;
 
-  /// Load the URDF named by `robot`, build floor and contact settings, actuators and sensors.
+  /// Load the URDF named by `robot`, build floor and contact settings, actuators and sensors,
+  /// with options.variation applied to the plant's own copy (`robot` is left as it is).
   /// Throws std::runtime_error naming the problem. Not real-time.
   void configure(const robot::RobotConfig& robot, const PlantOptions& options = {});
 
@@ -59,6 +60,7 @@ class PlantSim {
   const GroundTruth& truth() const { return truth_; }
   double time_s() const { return data_ ? data_->time : 0.0; }
   const PlantOptions& options() const { return options_; }
+  /// The robot as simulated (configure()'s robot after vary_robot), not the controller's model.
   const robot::RobotConfig& robot() const { return robot_; }
 
   /// Standing joint angles used by reset(): hydraulic joints and ankles (for test PD helpers).

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "control/robot/robot_config.h"
+#include "sim_plant/plant/plant_variation.h"
 
 namespace strider::plant {
 
@@ -20,8 +21,7 @@ enum class ActuatorKind { kHydraulic, kIdeal };
 /// Plant set-up (documented defaults); scenario files override some.
 struct PlantOptions {
   ActuatorKind actuator = ActuatorKind::kHydraulic;
-  double base_mass_scale = 1.0;          ///< multiplies the base link's mass and inertia
-  double friction = 0.6;                 ///< sliding friction of every contact
+  PlantVariation variation;              ///< how the simulated robot differs from the nominal one
   double timestep_s = 0.0005;            ///< MuJoCo step (<= 0.5 ms), must divide servo_period_s
   double servo_period_s = 0.001;         ///< one step() call
   std::uint64_t seed = 1;                ///< sensor noise and biases

@@ -6,10 +6,12 @@
 
 namespace strider::plant {
 
-SensorSuite::SensorSuite(const robot::SensorSpecs& specs, std::uint64_t seed, bool noise)
+SensorSuite::SensorSuite(const robot::SensorSpecs& specs, std::uint64_t seed, bool noise,
+                         const Eigen::Quaterniond& imu_mount_BI)
     : spec_(specs),
       seed_(seed),
       noise_(noise),
+      mount_BI_(imu_mount_BI.normalized()),
       enc_("joint_encoder", specs.joint_encoder.rate_Hz, specs.joint_encoder.latency_s),
       ankle_("ankle_encoder", specs.ankle_encoder.rate_Hz, specs.ankle_encoder.latency_s),
       pres_("pressure", specs.pressure.rate_Hz, specs.pressure.latency_s),
@@ -65,7 +67,16 @@ Eigen::Quaterniond SensorSuite::sample_orientation(const TrueSignals& s, double 
   const Eigen::Vector3d n(x, y, z);
   const Eigen::Quaterniond dn = n.norm() > 0.0 ? Eigen::Quaterniond(Eigen::AngleAxisd(n.norm(), n / n.norm()))
                                                : Eigen::Quaterniond::Identity();
-  return (Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())) * s.quat_WB * dn).normalized();
+  return (Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())) * s.quat_WB * mount_BI_ * dn)
+      .normalized();
+}
+
+// Rates and specific force in the IMU's axes (R_BI^T times the value in B), then bias and noise.
+Eigen::Vector3d SensorSuite::sample_gyro(const TrueSignals& s) {
+  return mount_BI_.conjugate() * s.w_WB_B + gyro_bias_ + white(spec_.imu.gyro);
+}
+Eigen::Vector3d SensorSuite::sample_accel(const TrueSignals& s) {
+  return mount_BI_.conjugate() * s.f_B + accel_bias_ + white(spec_.imu.accel);
 }
 
 void SensorSuite::reset(const TrueSignals& s, double t_s) {
@@ -88,8 +99,8 @@ void SensorSuite::reset(const TrueSignals& s, double t_s) {
   enc_.prime(t_s, sample_encoder_set(s.q_rad, last_enc_, spec_.joint_encoder.counts_per_rev, enc_.period_s()));
   ankle_.prime(t_s, sample_encoder_set(s.ankle_q_rad, last_ankle_, spec_.ankle_encoder.counts_per_rev, ankle_.period_s()));
   pres_.prime(t_s, sample_pressures(s));
-  gyro_.prime(t_s, s.w_WB_B + gyro_bias_ + white(spec_.imu.gyro));
-  accel_.prime(t_s, s.f_B + accel_bias_ + white(spec_.imu.accel));
+  gyro_.prime(t_s, sample_gyro(s));
+  accel_.prime(t_s, sample_accel(s));
   orient_.prime(t_s, sample_orientation(s, t_s));
   publish(t_s);
 }
@@ -101,8 +112,8 @@ void SensorSuite::update(const TrueSignals& s, double t_s) {
   if (ankle_.due(t_s))
     ankle_.push(t_s, sample_encoder_set(s.ankle_q_rad, last_ankle_, spec_.ankle_encoder.counts_per_rev, ankle_.period_s()));
   if (pres_.due(t_s)) pres_.push(t_s, sample_pressures(s));
-  if (gyro_.due(t_s)) gyro_.push(t_s, s.w_WB_B + gyro_bias_ + white(spec_.imu.gyro));
-  if (accel_.due(t_s)) accel_.push(t_s, s.f_B + accel_bias_ + white(spec_.imu.accel));
+  if (gyro_.due(t_s)) gyro_.push(t_s, sample_gyro(s));
+  if (accel_.due(t_s)) accel_.push(t_s, sample_accel(s));
   if (orient_.due(t_s)) orient_.push(t_s, sample_orientation(s, t_s));
   enc_.release(t_s);
   ankle_.release(t_s);

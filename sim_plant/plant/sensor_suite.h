@@ -26,7 +26,10 @@ struct TrueSignals {
 class SensorSuite {
  public:
   /// Setup (allocates nothing later). noise=false keeps quantisation and latency only.
-  SensorSuite(const robot::SensorSpecs& specs, std::uint64_t seed, bool noise);
+  /// imu_mount_BI: the IMU's axes in B (a mounting error; identity = aligned). The IMU reports
+  /// in its own axes whether or not noise is on (PlantVariation::imu_mount_BI).
+  SensorSuite(const robot::SensorSpecs& specs, std::uint64_t seed, bool noise,
+              const Eigen::Quaterniond& imu_mount_BI = Eigen::Quaterniond::Identity());
 
   /// New run at time t_s: redraw biases from the seed, clear histories, sample `s` once.
   void reset(const TrueSignals& s, double t_s);
@@ -56,6 +59,8 @@ class SensorSuite {
   Pressures sample_pressures(const TrueSignals& s);
   Eigen::Vector3d white(const robot::ImuChannelSpec& c);
   Eigen::Quaterniond sample_orientation(const TrueSignals& s, double t_s);
+  Eigen::Vector3d sample_gyro(const TrueSignals& s);
+  Eigen::Vector3d sample_accel(const TrueSignals& s);
   void publish(double t_s);
   double quantise(double q_rad, double counts_per_rev) const;
   double pressure(double p_Pa);
@@ -63,6 +68,7 @@ class SensorSuite {
   robot::SensorSpecs spec_;
   std::uint64_t seed_;
   bool noise_;
+  Eigen::Quaterniond mount_BI_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero(), accel_bias_ = Eigen::Vector3d::Zero();

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -74,8 +75,13 @@ void write_plant_scenario(const std::string& path, const Scenario& sc) {
   if (!out) throw std::runtime_error(path + ": cannot write");
   out.precision(17);
   out << "# plant part of scenario " << sc.name << " (" << sc.source << "), written by strider-scenario --mode hil\n";
-  out << "plant: {actuator: " << to_string(sc.plant.actuator) << ", base_mass_scale: " << sc.plant.base_mass_scale
-      << ", friction: " << sc.plant.friction << "}\n";
+  const plant::PlantVariation& v = sc.plant.variation;
+  constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+  out << "plant: {actuator: " << to_string(sc.plant.actuator) << ", base_mass_scale: " << v.base_mass_scale
+      << ", friction: " << v.friction << ", extra_sensor_latency_ms: " << 1e3 * v.extra_sensor_latency_s
+      << ", valve_bandwidth_scale: " << v.valve_bandwidth_scale << ", supply_pressure_scale: "
+      << v.supply_pressure_scale << ", imu_roll_bias_deg: " << kDegPerRad * v.imu_roll_bias_rad
+      << ", imu_pitch_bias_deg: " << kDegPerRad * v.imu_pitch_bias_rad << "}\n";
   if (!sc.disturbances.empty()) out << "disturbances:\n";
   for (const Disturbance& d : sc.disturbances)
     out << "  - {t0: " << d.t0_s << ", t1: " << d.t1_s << ", force_N: [" << d.force_W_N.x() << ", " << d.force_W_N.y()

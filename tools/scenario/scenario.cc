@@ -61,8 +61,7 @@ Scenario read_scenario(const yaml::YamlFile& file) {
   // plant: and disturbances: through the plant's own reader (strider-plant reads them the same way).
   const plant::PlantScenario p = plant::read_plant_scenario(r);
   s.plant.actuator = p.actuator == plant::ActuatorKind::kIdeal ? ActuatorKind::kIdeal : ActuatorKind::kHydraulic;
-  s.plant.base_mass_scale = p.base_mass_scale;
-  s.plant.friction = p.friction;
+  s.plant.variation = p.variation;
   s.plant.seed = p.seed;
   for (const plant::ScenarioDisturbance& d : p.disturbances)
     s.disturbances.push_back(Disturbance{d.t0_s, d.t1_s, d.force_W_N, d.point_B_m});

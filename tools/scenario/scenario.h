@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim_plant/plant/plant_variation.h"
 #include "tools/scenario/command_profile.h"
 
 namespace strider::scenario {
@@ -30,8 +31,7 @@ const char* to_string(EstimatorKind k);
 
 struct PlantOverrides {
   ActuatorKind actuator = ActuatorKind::kHydraulic;
-  double base_mass_scale = 1.0;   ///< multiplies the base link mass and inertia, (0.5, 2]
-  double friction = 0.6;          ///< ground Coulomb friction coefficient, (0, 2]
+  plant::PlantVariation variation;  ///< plant-only differences (mass, friction, latency, valves, IMU)
   unsigned seed = 1;              ///< sensor-noise seed
 };
 

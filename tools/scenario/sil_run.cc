@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -66,8 +67,7 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
   plant::PlantOptions po;
   po.actuator = sc.plant.actuator == ActuatorKind::kHydraulic ? plant::ActuatorKind::kHydraulic
                                                              : plant::ActuatorKind::kIdeal;
-  po.base_mass_scale = sc.plant.base_mass_scale;
-  po.friction = sc.plant.friction;
+  po.variation = sc.plant.variation;  // the plant's copy only: the controller keeps `robot` and `model`
   po.seed = sc.plant.seed;
   po.servo_period_s = cs.servo_period_s;
   plant::PlantSim sim;
@@ -221,6 +221,15 @@ void write_report(const std::string& dir, const Scenario& sc, const SilResult& r
   j.key("scenario").value(sc.name).key("mode").value(mode).key("clock").value(clock);
   j.key("controller").value(to_string(sc.controller)).key("actuator").value(to_string(sc.plant.actuator));
   j.key("estimator").value(to_string(sc.estimator));
+  const plant::PlantVariation& pv = sc.plant.variation;
+  j.key("plant").begin_object();
+  j.key("seed").value(static_cast<double>(sc.plant.seed)).key("base_mass_scale").value(pv.base_mass_scale);
+  j.key("friction").value(pv.friction).key("extra_sensor_latency_ms").value(1e3 * pv.extra_sensor_latency_s);
+  j.key("valve_bandwidth_scale").value(pv.valve_bandwidth_scale);
+  j.key("supply_pressure_scale").value(pv.supply_pressure_scale);
+  j.key("imu_roll_bias_deg").value(pv.imu_roll_bias_rad * 180.0 / std::numbers::pi);
+  j.key("imu_pitch_bias_deg").value(pv.imu_pitch_bias_rad * 180.0 / std::numbers::pi);
+  j.end_object();
   j.key("transport").value(extras.transport.empty() ? std::string("none") : extras.transport);
   j.key("duration_s").value(m.duration_s).key("completed").value(r.completed);
   j.key("fell").value(m.fell).key("fall_time_s").value(m.fall_time_s);

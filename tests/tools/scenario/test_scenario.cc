@@ -28,7 +28,7 @@ TEST(Scenario, ParsesEveryField) {
   EXPECT_EQ(s.name, "t");
   EXPECT_EQ(s.controller, ControllerKind::kLmpc);
   EXPECT_EQ(s.plant.actuator, ActuatorKind::kIdeal);
-  EXPECT_DOUBLE_EQ(s.plant.friction, 0.8);
+  EXPECT_DOUBLE_EQ(s.plant.variation.friction, 0.8);
   ASSERT_EQ(s.disturbances.size(), 1u);
   EXPECT_DOUBLE_EQ(s.disturbances[0].impulse_Ns(), 30.0);
   ASSERT_EQ(s.command.points().size(), 4u);
@@ -74,6 +74,42 @@ TEST(Scenario, BadInputNamesFileAndKey) {
   EXPECT_NE(error_of(base + "plant: {actuator: electric}\n").find("plant.actuator"), std::string::npos);
   EXPECT_NE(error_of(base + "plant: {mass: 3}\n").find("plant.mass: unknown key"), std::string::npos);
   EXPECT_NE(error_of("name: [\n").find("cannot parse"), std::string::npos);
+}
+
+// Plant variations (issue 16): documented units (ms, degrees) reach the plant in SI; every
+// key's range is checked and named; the defaults are the nominal robot.
+TEST(Scenario, PlantVariationsInDocumentedUnits) {
+  const std::string base = "name: x\nduration_s: 3\ncommand:\n  - {t: 0}\n";
+  const Scenario s = parse_scenario(base + "plant: {base_mass_scale: 1.15, friction: 0.45, extra_sensor_latency_ms: 1,\n"
+                                               "  valve_bandwidth_scale: 0.7, supply_pressure_scale: 0.85,\n"
+                                               "  imu_roll_bias_deg: 0.5, imu_pitch_bias_deg: -0.5}\n",
+                                    "v.yaml");
+  const plant::PlantVariation& v = s.plant.variation;
+  EXPECT_DOUBLE_EQ(v.base_mass_scale, 1.15);
+  EXPECT_DOUBLE_EQ(v.friction, 0.45);
+  EXPECT_DOUBLE_EQ(v.extra_sensor_latency_s, 1e-3);
+  EXPECT_DOUBLE_EQ(v.valve_bandwidth_scale, 0.7);
+  EXPECT_DOUBLE_EQ(v.supply_pressure_scale, 0.85);
+  EXPECT_NEAR(v.imu_roll_bias_rad, 0.5 * 3.14159265358979 / 180.0, 1e-12);
+  EXPECT_NEAR(v.imu_pitch_bias_rad, -0.5 * 3.14159265358979 / 180.0, 1e-12);
+
+  const plant::PlantVariation nominal = parse_scenario(base, "n.yaml").plant.variation;
+  EXPECT_EQ(nominal.base_mass_scale, 1.0);
+  EXPECT_EQ(nominal.extra_sensor_latency_s, 0.0);
+  EXPECT_EQ(nominal.valve_bandwidth_scale, 1.0);
+  EXPECT_EQ(nominal.supply_pressure_scale, 1.0);
+  EXPECT_EQ(nominal.imu_roll_bias_rad, 0.0);
+
+  const auto err = [&](const std::string& plant) { return error_of(base + "plant: {" + plant + "}\n"); };
+  EXPECT_NE(err("extra_sensor_latency_ms: -1").find("plant.extra_sensor_latency_ms: expected an added sensor latency in "
+                                                    "[0, 20] ms"),
+            std::string::npos);
+  EXPECT_NE(err("valve_bandwidth_scale: 0").find("plant.valve_bandwidth_scale"), std::string::npos);
+  EXPECT_NE(err("supply_pressure_scale: 2").find("plant.supply_pressure_scale"), std::string::npos);
+  EXPECT_NE(err("imu_roll_bias_deg: 45").find("plant.imu_roll_bias_deg: expected a mounting error in [-10, 10] degrees"),
+            std::string::npos);
+  EXPECT_NE(err("imu_pitch_bias_deg: tilted").find("plant.imu_pitch_bias_deg"), std::string::npos);
+  EXPECT_NE(err("sensor_latency_ms: 1").find("plant.sensor_latency_ms: unknown key"), std::string::npos);
 }
 
 TEST(Scenario, ShippedScenariosLoad) {
