@@ -30,3 +30,6 @@ if(TARGET striderd AND TARGET strider-plant)
     LIBS strider_hil strider_hil_test_util strider_supervisor LABELS hil fault TIMEOUT 900)
   add_dependencies(test_hil_faults_system striderd strider-plant)
 endif()
+# Issue 16 on held-out seeds: plant variations and pushes from every side (about 1 min on 2 cores).
+strider_add_test(NAME test_locomotion_held_out SOURCES test_locomotion_held_out.cc
+  LIBS strider_sil LABELS closed_loop TIMEOUT 900)

@@ -1,0 +1,90 @@
+// Issue 16 on held-out sensor seeds (never used in tuning; docs/controller.md "Suites"): the
+// shipped defaults under plant variations and pushes from every side, SIL lockstep, hydraulic,
+// Kalman filter, judged on the plant's ground truth. Each bound is what the defaults reached
+// in tools/scenario/locomotion_suite.py's runs on the same seed (docs/results.md "Beyond the
+// paper"), with its margin; a regression of the controller or of the plant variations fails it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "tests/support/test_paths.h"
+#include "tools/scenario/sil_run.h"
+
+namespace strider::scenario {
+namespace {
+
+constexpr unsigned kHeldOutSeed = 101;
+
+SilOptions options() {
+  SilOptions o;
+  o.robot_yaml = test::source_path("config/robot/strider.yaml");
+  return o;
+}
+
+// config/scenarios/paper_case_b.yaml with a plant variation (extra `plant:` lines) and a seed.
+Scenario case_b_with(const std::string& plant_lines) {
+  Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_b.yaml"));
+  std::ostringstream text;
+  text << "name: case_b_varied\nduration_s: 12.0\nheight_m: 0.75\ncontroller: mpc_thoc\ncommand:\n"
+          "  - {t: 0.0, vx: 0.0}\n  - {t: 2.5, vx: 1.0, shape: quintic}\n  - {t: 12.0, vx: 1.0}\n"
+          "disturbances:\n";
+  for (const Disturbance& d : sc.disturbances)
+    text << "  - {t0: " << d.t0_s << ", t1: " << d.t1_s << ", force_N: [" << d.force_W_N.x() << ", "
+         << d.force_W_N.y() << ", " << d.force_W_N.z() << "]}\n";
+  text << "plant:\n  actuator: hydraulic\n  seed: " << kHeldOutSeed << "\n" << plant_lines;
+  return parse_scenario(text.str(), "case_b_varied");
+}
+
+void expect_case_b_thresholds(const SilResult& r) {
+  EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  ASSERT_EQ(r.metrics.disturbances.size(), 3u);
+  for (const DisturbanceOutcome& d : r.metrics.disturbances) {
+    EXPECT_TRUE(d.survived) << d.disturbance.impulse_Ns() << " N s";
+    ASSERT_TRUE(d.recovery_s.has_value()) << d.disturbance.impulse_Ns() << " N s: speed not regained";
+    EXPECT_LE(*d.recovery_s, 3.0) << d.disturbance.impulse_Ns() << " N s";
+  }
+}
+
+// Paper case B's pushes on a robot 15 % heavier than the controller's model.
+TEST(HeldOut, CaseBWithBaseMassPlus15Percent) {
+  const Scenario sc = case_b_with("  base_mass_scale: 1.15\n");
+  ASSERT_DOUBLE_EQ(sc.plant.variation.base_mass_scale, 1.15);
+  expect_case_b_thresholds(run_sil(sc, options()));
+}
+
+// ... and with the IMU mounted 0.5 degrees off in roll and pitch.
+TEST(HeldOut, CaseBWithImuRollPitchBiasHalfADegree) {
+  const Scenario sc = case_b_with("  imu_roll_bias_deg: 0.5\n  imu_pitch_bias_deg: 0.5\n");
+  ASSERT_NEAR(sc.plant.variation.imu_roll_bias_rad, 0.5 * std::numbers::pi / 180.0, 1e-12);
+  expect_case_b_thresholds(run_sil(sc, options()));
+}
+
+// Walking at 1 m/s, a 0.5 s push of IMPULSE N s in world direction DEG (0 = +x, forward), at 5 s.
+SilResult push_run(double deg, double impulse_Ns) {
+  const double a = deg * std::numbers::pi / 180.0, f = impulse_Ns / 0.5;
+  std::ostringstream text;
+  text << "name: push\nduration_s: 9.0\nheight_m: 0.75\ncontroller: mpc_thoc\ncommand:\n"
+          "  - {t: 0.0, vx: 0.0}\n  - {t: 2.5, vx: 1.0, shape: quintic}\n  - {t: 9.0, vx: 1.0}\n"
+          "disturbances:\n  - {t0: 5.0, t1: 5.5, force_N: ["
+       << f * std::cos(a) << ", " << f * std::sin(a) << ", 0]}\nplant:\n  actuator: hydraulic\n  seed: "
+       << kHeldOutSeed << "\n";
+  return run_sil(parse_scenario(text.str(), "push"), options());
+}
+
+// 45 N s (the issue's floor for every direction) at 1 m/s survived forward, sideways and from
+// the front diagonals; measured on seed 101: these six survive, backward (180 deg) and the
+// back-right diagonal (225 deg) fall (docs/results.md "Beyond the paper": not reached yet).
+TEST(HeldOut, FortyFiveNewtonSecondPushesAtOneMetrePerSecond) {
+  for (const double deg : {0.0, 45.0, 90.0, 135.0, 270.0, 315.0}) {
+    const SilResult r = push_run(deg, 45.0);
+    ASSERT_EQ(r.metrics.disturbances.size(), 1u);
+    EXPECT_TRUE(r.metrics.disturbances[0].survived) << "45 N s push toward " << deg << " deg";
+    EXPECT_FALSE(r.metrics.fell) << deg << " deg: fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  }
+}
+
+}  // namespace
+}  // namespace strider::scenario
