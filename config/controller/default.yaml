@@ -103,6 +103,8 @@ foot_placement:
   k_integral: 0.08044763555778944
   # m, largest foothold offset of the integral term (anti wind-up)
   max_integral_offset_m: 0.1
+  # s, lag of the reference velocity the integral term compares with (not in the paper); 0: the command itself
+  integral_reference_tau_s: 0
 
 # Bezier swing trajectory, eq. 18.
 swing:

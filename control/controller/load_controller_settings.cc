@@ -181,6 +181,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "1/s, gain on the integral of the velocity error added to eq. 17 (not in the paper); 0: off"),
       field("foot_placement.max_integral_offset_m", fp.max_integral_offset_m, kNonNegative,
             "m, largest foothold offset of the integral term (anti wind-up)"),
+      field("foot_placement.integral_reference_tau_s", fp.integral_reference_tau_s, kNonNegative,
+            "s, lag of the reference velocity the integral term compares with (not in the paper); 0: the command itself"),
 
       field("swing.step_height_m", sw.step_height_m, kNonNegative,
             "m, control-point height H (eq. 18; apex 0.75 H), section 6: 0.15"),

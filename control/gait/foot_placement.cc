@@ -50,7 +50,12 @@ FootPlacement plan_foothold(const FootPlacementSettings& s, const FootPlacementI
 
 void VelocityErrorIntegral::update(const FootPlacementSettings& s, const Eigen::Vector3d& v_b_W,
                                    const Eigen::Vector3d& v_des_W, double dt_s) {
-  integral_m_ += (v_b_W - v_des_W).head<2>() * dt_s;
+  // Implicit Euler of v_ref' = (v_des - v_ref) / tau (tau = 0: v_ref = v_des).
+  if (s.integral_reference_tau_s > 0.0)
+    v_ref_W_ += dt_s / (s.integral_reference_tau_s + dt_s) * (v_des_W.head<2>() - v_ref_W_);
+  else
+    v_ref_W_ = v_des_W.head<2>();
+  integral_m_ += (v_b_W.head<2>() - v_ref_W_) * dt_s;
   const double offset = s.k_integral * integral_m_.norm();
   if (offset > s.max_integral_offset_m) integral_m_ *= s.max_integral_offset_m / offset;
 }

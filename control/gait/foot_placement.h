@@ -39,19 +39,29 @@ struct FootPlacementSettings {
   double k_integral = 0.0;
   /// Largest |integral offset| (m), >= 0 (anti wind-up).
   double max_integral_offset_m = 0.1;
+  /// Time constant (s) of the reference the integral compares v_b with, >= 0 (an addition):
+  /// v_ref follows v_b_des through a first-order lag, so the lag of a commanded speed change is
+  /// not integrated as if it were a steady bias (which then overshoots: lateral 0.5 m/s walked
+  /// at 0.55 m/s, docs/controller.md). 0: v_ref = v_b_des.
+  double integral_reference_tau_s = 0.0;
 };
 
 /// Integral of the horizontal velocity error for the integral term; update at the planner rate.
 class VelocityErrorIntegral {
  public:
-  /// Adds (v_b - v_b_des) dt (x-y), then clamps so |k_i * integral| <= max_integral_offset_m. Real-time safe.
+  /// Moves v_ref toward v_b_des (integral_reference_tau_s), adds (v_b - v_ref) dt (x-y), then
+  /// clamps so |k_i * integral| <= max_integral_offset_m. Real-time safe.
   void update(const FootPlacementSettings& s, const Eigen::Vector3d& v_b_W, const Eigen::Vector3d& v_des_W, double dt_s);
-  void reset() { integral_m_.setZero(); }
+  void reset() {
+    integral_m_.setZero();
+    v_ref_W_.setZero();
+  }
   /// k_i * integral, m, W (z = 0).
   Eigen::Vector3d offset_W(const FootPlacementSettings& s) const;
 
  private:
   Eigen::Vector2d integral_m_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d v_ref_W_ = Eigen::Vector2d::Zero();  ///< reference velocity (x-y), m/s
 };
 
 /// Inputs of eq. 17 for one leg.

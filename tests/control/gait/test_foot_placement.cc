@@ -167,5 +167,35 @@ TEST(FootPlacement, IntegralTermAccumulatesTheVelocityErrorAndIsClamped) {
   EXPECT_EQ(integ.offset_W(s).norm(), 0.0);
 }
 
+// With a reference lag tau, a robot that follows a commanded step exactly like the first-order
+// reference integrates nothing; a steady bias still integrates as without the lag.
+TEST(FootPlacement, IntegralAgainstALaggedReferenceIgnoresTheLagOfACommandStep) {
+  FootPlacementSettings s;
+  s.k_integral = 1.0;
+  s.max_integral_offset_m = 10.0;
+  s.integral_reference_tau_s = 0.5;
+  const double dt = 0.01;
+  VelocityErrorIntegral lagged, plain;
+  FootPlacementSettings s0 = s;
+  s0.integral_reference_tau_s = 0.0;
+  const Eigen::Vector3d v_des(0.0, 0.5, 0.0);
+  Eigen::Vector2d v = Eigen::Vector2d::Zero();  // the same implicit-Euler lag as the reference
+  for (int k = 0; k < 500; ++k) {
+    v += dt / (s.integral_reference_tau_s + dt) * (v_des.head<2>() - v);
+    const Eigen::Vector3d v_b(v.x(), v.y(), 0.0);
+    lagged.update(s, v_b, v_des, dt);
+    plain.update(s0, v_b, v_des, dt);
+  }
+  EXPECT_LT(lagged.offset_W(s).norm(), 1e-12);
+  // Without the lag the whole transient is integrated: -0.5 m/s x tau = -0.25 m s, times k_i (1/s).
+  EXPECT_NEAR(plain.offset_W(s0).y(), -0.25, 0.01);
+  // A constant 0.1 m/s bias after the reference has settled (to 0.5 e^-10 m/s after 10 tau): 1 s
+  // of it adds 0.1 m, as without the lag.
+  const Eigen::Vector3d biased = v_des + Eigen::Vector3d(0.0, 0.1, 0.0);
+  const Eigen::Vector3d before = lagged.offset_W(s);
+  for (int k = 0; k < 100; ++k) lagged.update(s, biased, v_des, dt);
+  EXPECT_NEAR((lagged.offset_W(s) - before).y(), 0.1, 1e-4);
+}
+
 }  // namespace
 }  // namespace strider::gait
