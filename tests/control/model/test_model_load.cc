@@ -50,7 +50,8 @@ TEST(LoadModel, ContactAndSoleFramesAtZeroPose) {
   // Zero pose, base at the origin: hip at (0, 0.1, -0.05), hip-roll -0.03, thigh
   // and shank 0.38 each -> ankle at z = -0.84; toe sphere 0.12 ahead and 0.04
   // below the ankle, radius 0.02 -> sole at z = -0.90.
-  const auto p = [&](const char* name) { return frame_pose(m, d, m.frame_id(name)).translation(); };
+  // A copy: translation() of the temporary pose would dangle (AddressSanitizer: stack-use-after-scope).
+  const auto p = [&](const char* name) -> Eigen::Vector3d { return frame_pose(m, d, m.frame_id(name)).translation(); };
   EXPECT_TRUE(p("l_ankle_pitch").isApprox(Eigen::Vector3d(0, 0.1, -0.84), 1e-12));
   EXPECT_TRUE(p("l_toe").isApprox(Eigen::Vector3d(0.12, 0.1, -0.88), 1e-12));
   EXPECT_TRUE(p("l_heel").isApprox(Eigen::Vector3d(-0.08, 0.1, -0.88), 1e-12));

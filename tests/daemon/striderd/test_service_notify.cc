@@ -133,7 +133,7 @@ TEST(ServiceNotify, ReadyAfterNodesWatchdogOnlyWhileRealtimeThreadsRun) {
   const double watchdog_s = 0.6;  // fed every 0.2 s while alive
   const pid_t daemon = start_daemon(
       {test::binary_path("bin/striderd"), "--config", test::source_path("config/striderd.yaml"), "--bus", bus,
-       "--clock", "lockstep", "--no-dds"},
+       "--clock", "lockstep", "--no-dds", "--auto-stand"},  // the controller threads run (stall test below)
       {"NOTIFY_SOCKET=" + sock.path(), "WATCHDOG_USEC=" + std::to_string(static_cast<int>(watchdog_s * 1e6))}, log);
   ASSERT_GT(daemon, 0);
   struct Reap {

@@ -59,7 +59,10 @@ TEST(CandumpLog, MalformedLinesAreRejected) {
                               "(170250040800.123462) can0 123#00", "(-1702540800.123456) can0 123#00",
                               "(+1702540800.123456) can0 123#00", "(1702540800.123456) vcan0 52431678#DEADBEEF",
                               "(1702540800.123456) vcan0 A0000080#0000000000000000",
-                              std::string("(1702540800.123456) ca\0n0 123#00", 34),
+                              [] {  // the literal's length, NUL included (a byte count read past its end)
+                                static constexpr char kNul[] = "(1702540800.123456) ca\0n0 123#00";
+                                return std::string(kNul, sizeof(kNul) - 1);
+                              }(),
                               "(1702540800.123456) a_very_long_iface0 123#00"}) {
     CandumpRecord r;
     std::string err;
