@@ -48,9 +48,10 @@ for i in $ifaces; do
 done
 sleep 1  # candump prints no ready line; it opens its sockets within this
 
-# The injector: once the daemon is in its walk (vcan0 has carried 3000 frames, about 0.4 s of
-# the schedule), unknown and malformed frames 20 ms apart (all within 0.1 s of simulated time
-# under TCG, 0.6 s where lockstep runs faster than real time). Each line of injected.txt:
+# The injector: once the daemon is in its walk (vcan0 has carried 3000 frames, about 0.2 s of
+# the schedule), unknown and malformed frames, every cansend started at once: one after another
+# they took 10 s of guest time under TCG (process start-up), and on a quiet host the last ones
+# went out after the 3 s run had ended. Each line of injected.txt:
 # KIND IFACE CANSEND-FRAME (KIND unknown: no node of the CAN map uses the id; malformed: a
 # node's feedback id with the wrong format or length).
 inject() {  # inject SCENARIO_PID
@@ -62,11 +63,10 @@ inject() {  # inject SCENARIO_PID
   for round in 1 2 3; do
     for spec in "unknown vcan0 123##1.11.22.33.44" "unknown vcan2 7F0#DEADBEEF" \
                 "malformed vcan0 191#0102" "malformed vcan2 1B1##1.01.02.03.04.05.06.07.08"; do
-      set -- $spec
-      cansend "$2" "$3" && echo "$spec" >>"$out/injected.txt"
-      sleep 0.02
+      (set -- $spec; cansend "$2" "$3" && echo "$spec" >>"$out/injected.txt") &
     done
   done
+  wait
   say "injector: sent $(wc -l <"$out/injected.txt") frames"
 }
 say "lockstep run"

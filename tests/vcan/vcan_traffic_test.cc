@@ -315,18 +315,48 @@ TEST_F(VcanHil, StriderCandumpAgreesWithCandump) {
 // The frames cansend injected into the lockstep run (6 with ids no node of the map uses, 6 node
 // feedback ids with the wrong format or length) were counted by the daemon, which kept control:
 // the report's walk thresholds (above) hold and it never entered damping.
+// "IFACE ID#DATA" / "IFACE ID##DATA" without the CAN FD flags nibble after "##" (the kernel
+// adds CANFD_FDF to what cansend was given: 1 -> 5).
+std::string without_fd_flags(std::string frame) {
+  if (const auto k = frame.find("##"); k != std::string::npos && k + 2 < frame.size()) frame.erase(k + 2, 1);
+  return frame;
+}
+
+// Frames candump recorded after the run's last SYNC on their interface may come after the
+// daemon stopped reading: those need not be counted (at most every injected one is).
 TEST_F(VcanHil, InjectedFramesAreCountedAndControlIsKept) {
   long unknown = 0, malformed = 0;
+  std::map<std::string, std::string> kind_of;  // "IFACE FRAME" as candump -L prints it -> kind
   for (const std::string& l : lines_of(export_dir() + "/injected.txt")) {
-    if (l.rfind("unknown ", 0) == 0) ++unknown;
-    if (l.rfind("malformed ", 0) == 0) ++malformed;
+    std::istringstream in(l);
+    std::string kind, iface, frame;
+    in >> kind >> iface >> frame;
+    (kind == "unknown" ? unknown : malformed) += 1;
+    frame.erase(std::remove(frame.begin(), frame.end(), '.'), frame.end());  // cansend's optional dots
+    kind_of[without_fd_flags(iface + " " + frame)] = kind;
   }
   ASSERT_EQ(unknown, 6);
   ASSERT_EQ(malformed, 6);
+  std::map<std::string, std::string> last_sync;  // iface -> "(s.us)" of its last SYNC
+  std::vector<std::pair<std::string, std::string>> injected_seen;  // (time, "IFACE FRAME")
+  for (const std::string& l : lines_of(export_dir() + "/candump.log")) {
+    const std::string time = l.substr(0, l.find(' ')), rest = without_fd_flags(without_timestamp(l));
+    if (rest.find(" 080#") != std::string::npos) last_sync[rest.substr(0, rest.find(' '))] = time;
+    if (kind_of.count(rest)) injected_seen.emplace_back(time, rest);
+  }
+  long unknown_in_run = 0, malformed_in_run = 0;
+  for (const auto& [time, key] : injected_seen)  // fixed-width "(s.us)": text order is time order
+    if (time <= last_sync[key.substr(0, key.find(' '))]) (kind_of[key] == "unknown" ? unknown_in_run : malformed_in_run) += 1;
+  std::printf("injected before the last SYNC of their bus: %ld unknown, %ld malformed (of 6 each)\n", unknown_in_run,
+              malformed_in_run);
+  ASSERT_GE(unknown_in_run, 3) << "the injector sent too late to test the daemon's counting";
+  ASSERT_GE(malformed_in_run, 3) << "the injector sent too late to test the daemon's counting";
   const std::string t = slurp(export_dir() + "/lockstep/daemon/timing.json");
   ASSERT_FALSE(t.empty()) << "no lockstep/daemon/timing.json";
-  EXPECT_EQ(json_number(t, "unknown_frames"), unknown);
-  EXPECT_EQ(json_number(t, "rejected_frames"), malformed);
+  EXPECT_GE(json_number(t, "unknown_frames"), unknown_in_run);
+  EXPECT_LE(json_number(t, "unknown_frames"), unknown);
+  EXPECT_GE(json_number(t, "rejected_frames"), malformed_in_run);
+  EXPECT_LE(json_number(t, "rejected_frames"), malformed);
   const std::string faults = slurp(export_dir() + "/lockstep/daemon/faults.log");
   EXPECT_EQ(faults.find("-> damp"), std::string::npos) << faults;
   const std::string r = slurp(export_dir() + "/lockstep/report.json");
