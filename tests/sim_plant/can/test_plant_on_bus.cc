@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <set>
@@ -61,6 +62,23 @@ class PlantOnBus : public ::testing::Test {
     }
   }
 
+  // Drains every bus until each valve node (but those in silent_) and the IMU sent the feedback of
+  // SYNC `counter` (the plant answers every SYNC), for at most 2 s: the values read are this
+  // cycle's. Reading whatever had arrived (bit-time emulation spreads a cycle's frames out) gave
+  // values a few cycles old on a loaded host, and a knee reading from another phase of the
+  // robot's bounce failed the 0.01 rad check (a CI run).
+  void collect(uint8_t counter) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    for (;;) {
+      for (int b = 0; b < static_cast<int>(buses_.size()); ++b) drain(b, 1'000'000);
+      bool fresh = imu_frames_ > 0 && imu_.counter == counter;
+      for (const auto& n : map_.nodes)
+        if (n.kind == protocol::NodeKind::kValve && !silent_.count(n.node_id))
+          fresh = fresh && valve_.count(n.node_id) && valve_[n.node_id].counter == counter;
+      if (fresh || std::chrono::steady_clock::now() > deadline) return;
+    }
+  }
+
   // One controller period: optional heartbeat, SYNC on every bus, collect feedback, leg commands.
   void cycle(bool heartbeat, const std::map<std::string, double>& spool) {
     can::CanFrame f;
@@ -73,7 +91,7 @@ class PlantOnBus : public ::testing::Test {
       ASSERT_EQ(protocol::encode(protocol::SyncMsg{counter_}, f), CodecError::kOk);
       buses_[b]->send(f);
     }
-    for (int b = 0; b < static_cast<int>(buses_.size()); ++b) drain(b, 20'000'000);
+    collect(counter_);
     for (const auto& leg : map_.legs) {
       protocol::LegCommand cmd;
       cmd.counter = counter_;
@@ -104,6 +122,7 @@ class PlantOnBus : public ::testing::Test {
   test::PlantProcess plant_;
   uint8_t counter_ = 0;
   int expected_nodes_ = 11;
+  std::set<uint8_t> silent_;  // nodes started silenced: collect() does not wait for them
   std::map<uint8_t, int> heartbeats_, emcy_;
   std::map<uint8_t, protocol::ValveFeedback> valve_;
   protocol::ImuFeedback imu_;
@@ -159,6 +178,7 @@ TEST_F(PlantOnBus, ValvesGoFailSafeWhenControllerHeartbeatStops) {
 TEST_F(PlantOnBus, SilencedNodeSendsNoHeartbeat) {
   start({"--silence", "l_knee"});
   expected_nodes_ = 10;
+  silent_ = {node_id("l_knee")};
   boot_and_start();
   heartbeats_.clear();
   for (int k = 0; k < 300; ++k) cycle(true, {});  // 0.3 s: 3 heartbeat periods
