@@ -25,6 +25,7 @@
 #include "sim_plant/app/plant_scenario.h"
 #include "sim_plant/mujoco/floating_model.h"
 #include "tests/support/load_error.h"
+#include "tests/support/file_text.h"
 #include "tests/support/test_paths.h"
 #include "tools/scenario/scenario.h"
 
@@ -32,6 +33,7 @@ namespace strider {
 namespace {
 
 namespace fs = std::filesystem;
+using test::read_text;
 
 struct Edit {
   std::string after, replace, with;
@@ -77,13 +79,6 @@ std::vector<BadInput> read_cases() {
   }
   root.finish();
   return out;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 /// Calls the case's loader on `path`; each throws std::runtime_error (or a subclass) on bad input.

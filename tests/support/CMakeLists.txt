@@ -1,5 +1,5 @@
-# Shared test helpers: allocation counter (STYLE.md 2), paths to the source tree.
-add_library(strider_test_support STATIC alloc_counter.cc test_paths.cc plant_process.cc load_error.cc)
+# Shared test helpers: allocation counter (STYLE.md 2), paths to the source tree, file text.
+add_library(strider_test_support STATIC alloc_counter.cc test_paths.cc plant_process.cc load_error.cc file_text.cc)
 target_include_directories(strider_test_support PUBLIC ${STRIDER_INCLUDE_ROOT})
 target_link_libraries(strider_test_support PUBLIC GTest::gtest_main PRIVATE strider_warnings)
 target_compile_definitions(strider_test_support PRIVATE

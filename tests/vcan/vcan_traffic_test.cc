@@ -20,6 +20,7 @@
 #include "drivers/protocol/bus_load.h"
 #include "drivers/protocol/can_map.h"
 #include "drivers/protocol/codecs.h"
+#include "tests/support/file_text.h"
 #include "tests/support/test_paths.h"
 
 namespace strider {
@@ -34,13 +35,6 @@ constexpr double kSyncPeriod_s = 1e-3;
 std::string export_dir() {
   const char* d = std::getenv("STRIDER_VCAN_EXPORT");
   return d ? d : "";
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 std::vector<std::string> lines_of(const std::string& path) {
@@ -191,9 +185,9 @@ class VcanHil : public ::testing::Test {
 TEST_F(VcanHil, LockstepRunMatchesTheVirtualBusRun) {
   const auto st = read_status();
   ASSERT_EQ(st.count("lockstep_rc"), 1u) << "the guest script did not finish the lockstep run";
-  EXPECT_EQ(st.at("lockstep_rc"), "0") << slurp(export_dir() + "/lockstep.log");
-  const std::string r = slurp(export_dir() + "/lockstep/report.json");
-  const std::string v = slurp(export_dir() + "/host_virtual/report.json");
+  EXPECT_EQ(st.at("lockstep_rc"), "0") << test::read_text(export_dir() + "/lockstep.log");
+  const std::string r = test::read_text(export_dir() + "/lockstep/report.json");
+  const std::string v = test::read_text(export_dir() + "/host_virtual/report.json");
   ASSERT_FALSE(r.empty()) << "no lockstep/report.json";
   ASSERT_FALSE(v.empty()) << "no host_virtual/report.json (the virtual-bus reference run)";
   EXPECT_EQ(json_token(r, "error"), "");
@@ -351,15 +345,15 @@ TEST_F(VcanHil, InjectedFramesAreCountedAndControlIsKept) {
               malformed_in_run);
   ASSERT_GE(unknown_in_run, 3) << "the injector sent too late to test the daemon's counting";
   ASSERT_GE(malformed_in_run, 3) << "the injector sent too late to test the daemon's counting";
-  const std::string t = slurp(export_dir() + "/lockstep/daemon/timing.json");
+  const std::string t = test::read_text(export_dir() + "/lockstep/daemon/timing.json");
   ASSERT_FALSE(t.empty()) << "no lockstep/daemon/timing.json";
   EXPECT_GE(json_number(t, "unknown_frames"), unknown_in_run);
   EXPECT_LE(json_number(t, "unknown_frames"), unknown);
   EXPECT_GE(json_number(t, "rejected_frames"), malformed_in_run);
   EXPECT_LE(json_number(t, "rejected_frames"), malformed);
-  const std::string faults = slurp(export_dir() + "/lockstep/daemon/faults.log");
+  const std::string faults = test::read_text(export_dir() + "/lockstep/daemon/faults.log");
   EXPECT_EQ(faults.find("-> damp"), std::string::npos) << faults;
-  const std::string r = slurp(export_dir() + "/lockstep/report.json");
+  const std::string r = test::read_text(export_dir() + "/lockstep/report.json");
   EXPECT_EQ(json_token(r, "fell"), "false");
   std::printf("daemon counted unknown_frames %s, rejected_frames %s\n", json_token(t, "unknown_frames").c_str(),
               json_token(t, "rejected_frames").c_str());
@@ -403,8 +397,8 @@ TEST_F(VcanHil, RecordedBusLoadMatchesTheProtocolBudget) {
 TEST_F(VcanHil, RealtimeRunCompletesWithItsTimingTable) {
   const auto st = read_status();
   ASSERT_EQ(st.count("realtime_rc"), 1u) << "the guest script did not finish the real-time run";
-  EXPECT_EQ(st.at("realtime_rc"), "0") << slurp(export_dir() + "/realtime.log");
-  const std::string r = slurp(export_dir() + "/realtime/report.json");
+  EXPECT_EQ(st.at("realtime_rc"), "0") << test::read_text(export_dir() + "/realtime.log");
+  const std::string r = test::read_text(export_dir() + "/realtime/report.json");
   ASSERT_FALSE(r.empty()) << "no realtime/report.json";
   EXPECT_EQ(json_token(r, "error"), "");
   EXPECT_EQ(json_token(r, "completed"), "true");
@@ -418,14 +412,14 @@ TEST_F(VcanHil, RealtimeRunCompletesWithItsTimingTable) {
                 json_token(r, "p99", h).c_str(), json_token(r, "max", h).c_str(), json_token(r, "count", h).c_str());
   }
   // Faults are reported: the supervisor's state lines at least ("init -> wait_nodes").
-  EXPECT_NE(slurp(export_dir() + "/realtime/daemon/faults.log").find("init -> "), std::string::npos);
+  EXPECT_NE(test::read_text(export_dir() + "/realtime/daemon/faults.log").find("init -> "), std::string::npos);
   std::printf("real time: fell %s, vx_mean_last2s %s m/s, overruns servo %s, incomplete bus cycles %s, "
               "rejected frames %s\n",
               json_token(r, "fell").c_str(), json_token(r, "vx_mean_last2s_mps").c_str(),
               json_token(r, "servo", "overruns").c_str(), json_token(r, "incomplete_cycles").c_str(),
               json_token(r, "rejected_frames").c_str());
-  std::printf("real time fault log:\n%s", slurp(export_dir() + "/realtime/daemon/faults.log").substr(0, 3000).c_str());
-  std::printf("canbusload during the real-time run:\n%s", slurp(export_dir() + "/canbusload.txt").substr(0, 4000).c_str());
+  std::printf("real time fault log:\n%s", test::read_text(export_dir() + "/realtime/daemon/faults.log").substr(0, 3000).c_str());
+  std::printf("canbusload during the real-time run:\n%s", test::read_text(export_dir() + "/canbusload.txt").substr(0, 4000).c_str());
 }
 
 }  // namespace

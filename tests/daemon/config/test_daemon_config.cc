@@ -14,21 +14,16 @@
 
 #include "daemon/config/daemon_config.h"
 #include "tests/support/load_error.h"
+#include "tests/support/file_text.h"
 #include "tests/support/test_paths.h"
 
 namespace strider::daemon {
 namespace {
 
 namespace fs = std::filesystem;
+using test::read_text;
 
 const std::string kShipped = test::source_path("config/striderd.yaml");
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string normal(const std::string& relative) { return fs::path(test::source_path(relative)).lexically_normal().string(); }
 

@@ -28,6 +28,7 @@
 #include "daemon/striderd/telemetry_loop.h"
 #include "tests/support/alloc_counter.h"
 #include "tests/support/plant_process.h"
+#include "tests/support/file_text.h"
 #include "tests/support/test_paths.h"
 #include "tools/scenario/child_process.h"
 
@@ -80,13 +81,6 @@ Phase phase(const std::vector<std::pair<const Sample*, const Sample*>>& spans) {
   p.p99_us = pct(0.99);
   p.cycles_per_s = wall > 0 ? static_cast<double>(cycles) / wall : 0.0;
   return p;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 TEST(CommandFlood, TenKilohertzOnStriderCommandLeavesTheServoInControl) {
@@ -167,7 +161,7 @@ TEST(CommandFlood, TenKilohertzOnStriderCommandLeavesTheServoInControl) {
 
   long valid = 0, invalid = 0;
   double secs = 0, rate = 0;
-  const std::string out = slurp(dir + "/flood.log");
+  const std::string out = test::read_text(dir + "/flood.log");
   ASSERT_EQ(std::sscanf(out.c_str() + out.find("flood:"), "flood: %ld valid, %ld invalid in %lf s (%lf Hz)", &valid, &invalid,
                         &secs, &rate),
             4)

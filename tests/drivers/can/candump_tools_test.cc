@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "drivers/can/candump_log.h"
+#include "tests/support/file_text.h"
 #include "tests/support/test_paths.h"
 
 namespace strider::can {
@@ -91,12 +92,6 @@ int wait_exit(pid_t pid) {
   ::waitpid(pid, &st, 0);
   return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
 }
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 std::vector<std::string> split_lines(const std::string& s) {
   std::vector<std::string> v;
   std::stringstream ss(s);
@@ -130,16 +125,16 @@ TEST(CanTools, CandumpPrintsWhatCanplayerPlays) {
   lf.close();
 
   const pid_t dump = spawn({test::binary_path("bin/strider-candump"), uri, "-n", "12", "-T", "3000", "--name", "vcan0"}, out, err);
-  for (int i = 0; i < 500 && slurp(err).find("listening") == std::string::npos; ++i)
+  for (int i = 0; i < 500 && test::read_text(err).find("listening") == std::string::npos; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ASSERT_NE(slurp(err).find("listening"), std::string::npos) << slurp(err);
+  ASSERT_NE(test::read_text(err).find("listening"), std::string::npos) << test::read_text(err);
   const pid_t play = spawn({test::binary_path("bin/strider-canplayer"), uri, log, "-i", "vcan0"}, dir + "/play.out",
                            dir + "/play.err");
-  EXPECT_EQ(wait_exit(play), 0) << slurp(dir + "/play.err");
-  EXPECT_EQ(wait_exit(dump), 0) << slurp(err);
+  EXPECT_EQ(wait_exit(play), 0) << test::read_text(dir + "/play.err");
+  EXPECT_EQ(wait_exit(dump), 0) << test::read_text(err);
 
-  const std::vector<std::string> dumped = split_lines(slurp(out));
-  ASSERT_EQ(dumped.size(), played.size()) << slurp(out);
+  const std::vector<std::string> dumped = split_lines(test::read_text(out));
+  ASSERT_EQ(dumped.size(), played.size()) << test::read_text(out);
   std::vector<int64_t> t;
   for (std::size_t i = 0; i < dumped.size(); ++i) {
     EXPECT_EQ(dumped[i].substr(dumped[i].find(')') + 2), played[i]);  // byte-identical frames, same order
@@ -161,7 +156,7 @@ TEST(CanTools, CanplayerNamesTheBadLine) {
   const pid_t play = spawn({test::binary_path("bin/strider-canplayer"), "virtual:bad?bitrate=0", log}, dir + "/bad.out",
                            dir + "/bad.err");
   EXPECT_EQ(wait_exit(play), 1);
-  EXPECT_NE(slurp(dir + "/bad.err").find(":2:"), std::string::npos) << slurp(dir + "/bad.err");
+  EXPECT_NE(test::read_text(dir + "/bad.err").find(":2:"), std::string::npos) << test::read_text(dir + "/bad.err");
 }
 
 }  // namespace

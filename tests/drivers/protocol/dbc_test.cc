@@ -8,21 +8,15 @@
 
 #include "drivers/protocol/dbc_writer.h"
 #include "drivers/protocol/field_codec.h"
+#include "tests/support/file_text.h"
 #include "tests/support/test_paths.h"
 
 namespace strider::protocol {
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 TEST(Dbc, RegeneratedFileMatchesTheCommittedOne) {
   const CanMap map = load_can_map(test::source_path("config/can/can_map.yaml"));
-  const std::string committed = read_file(test::source_path("config/can/strider.dbc"));
+  const std::string committed = test::read_text(test::source_path("config/can/strider.dbc"));
   ASSERT_FALSE(committed.empty());
   EXPECT_EQ(write_dbc(map), committed)
       << "config/can/strider.dbc is stale: run strider-can-dbc --map config/can/can_map.yaml --out config/can/strider.dbc";

@@ -11,18 +11,13 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/support/file_text.h"
 #include "tests/support/test_paths.h"
 
 namespace strider::monitor::test {
 namespace fs = std::filesystem;
 
 namespace {
-std::string read_file(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 }  // namespace
 
 double vx_heading(const dds::RobotStateMsg& s) {
@@ -73,7 +68,7 @@ int TelemetryRig::run_monitor(const std::string& name, const std::vector<std::st
                               std::string* out) const {
   scenario::ChildProcess c = monitor(name, args);
   const int st = c.wait(timeout_s) ? c.status() : c.terminate(2.0);
-  if (out) *out = read_file(dir_ + "/" + name + ".log");
+  if (out) *out = ::strider::test::read_text(dir_ + "/" + name + ".log");
   return st;
 }
 

@@ -10,6 +10,7 @@
 
 #include "daemon/supervisor/fault.h"
 
+#include "tests/support/file_text.h"
 #include "tests/support/test_paths.h"
 
 namespace strider::scenario::test_hil {
@@ -27,13 +28,6 @@ HilOptions options(const std::string& suffix) {
   std::filesystem::remove_all(o.out_dir);
   std::filesystem::create_directories(o.out_dir);
   return o;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 std::vector<FaultLine> read_fault_log(const std::string& out_dir) {

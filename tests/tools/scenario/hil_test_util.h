@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "daemon/supervisor/fault.h"
+#include "tests/support/file_text.h"
 #include "tools/scenario/hil_run.h"
 
 namespace strider::scenario::test_hil {
@@ -16,8 +17,7 @@ HilOptions options(const std::string& suffix = "");
 inline constexpr double kServoPeriod_s = 0.001;  ///< config/striderd.yaml threads.servo.period_s
 inline int code(daemon::FaultCode c) { return static_cast<int>(c); }
 
-/// The whole file as text ("" if unreadable).
-std::string read_text(const std::string& path);
+using ::strider::test::read_text;  // the whole file as text ("" if unreadable)
 
 /// One line of DIR/daemon/faults.log: time, code name, raised or cleared, source, text.
 struct FaultLine {
