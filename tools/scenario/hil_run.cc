@@ -137,8 +137,11 @@ std::vector<TruthSample> read_truth_csv(const std::string& path, std::vector<Log
     toe_heel[f][0] = c.at(path, std::string("f_") + side[f] + "_toe_W_x_N");
     toe_heel[f][1] = c.at(path, std::string("f_") + side[f] + "_heel_W_x_N");
   }
-  std::array<int, 8> qd{};
-  for (int j = 0; j < 8; ++j) qd[j] = c.at(path, "qd_" + std::string(robot::kHydraulicJointNames[j]) + "_rad_s");
+  std::array<int, 8> qd{}, tau{};
+  for (int j = 0; j < 8; ++j) {
+    qd[j] = c.at(path, "qd_" + std::string(robot::kHydraulicJointNames[j]) + "_rad_s");
+    tau[j] = c.at(path, "tau_" + std::string(robot::kHydraulicJointNames[j]) + "_Nm");
+  }
   for (const auto& r : c.rows) {
     TruthSample s;
     s.t_s = r[t];
@@ -164,7 +167,10 @@ std::vector<TruthSample> read_truth_csv(const std::string& path, std::vector<Log
         row.fz_toe_true_N[f] = toe.z();
         row.fz_heel_true_N[f] = heel.z();
       }
-      for (int j = 0; j < 8; ++j) row.qd_true_rad_s[j] = r[qd[j]];
+      for (int j = 0; j < 8; ++j) {
+        row.qd_true_rad_s[j] = r[qd[j]];
+        row.tau_true_Nm[j] = r[tau[j]];
+      }
       rows->push_back(row);
     }
   }

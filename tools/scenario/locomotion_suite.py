@@ -74,13 +74,14 @@ class Runner:
         os.makedirs(os.path.join(args.out, "scenarios"), exist_ok=True)
         os.makedirs(os.path.join(args.out, "runs"), exist_ok=True)
 
-    def run(self, tag, text):
-        """Runs one scenario (SIL lockstep, no plots); returns (report, log rows) or exits naming it."""
+    def run(self, tag, text, log_rate_Hz=100):
+        """Runs one scenario (SIL lockstep, no plots, log.csv at log_rate_Hz); returns (report, run dir)
+        or exits naming it."""
         path = os.path.join(self.args.out, "scenarios", tag + ".yaml")
         with open(path, "w") as f:
             f.write(text)
         run_dir = os.path.join(self.args.out, "runs", tag)
-        cmd = [self.exe, "run", path, "--mode", "sil", "--out", run_dir, "--no-plots"]
+        cmd = [self.exe, "run", path, "--mode", "sil", "--out", run_dir, "--no-plots", "--log-rate", str(log_rate_Hz)]
         if self.args.controller:
             cmd += ["--controller", self.args.controller]
         if self.args.robot:
@@ -94,7 +95,7 @@ class Runner:
         return report, run_dir
 
     def map(self, jobs):
-        """jobs: [(tag, text)] -> [(report, run_dir)] in order, --jobs at a time."""
+        """jobs: [(tag, text[, log_rate_Hz])] -> [(report, run_dir)] in order, --jobs at a time."""
         with concurrent.futures.ThreadPoolExecutor(max_workers=self.args.jobs) as pool:
             return list(pool.map(lambda j: self.run(*j), jobs))
 
@@ -313,11 +314,12 @@ def agility_runs(seed, plant=None):
         fz = max(max(r["fz_true_l_N"], r["fz_true_r_N"]) for r in w) if w else float("nan")
         yaw = max(abs(r["yaw_rad"]) for r in w) if w else float("nan")
         z = [r["z_m"] for r in w]
-        # Mechanical cost of transport: sum |tau qd| over the hydraulic joints (truth) / (m g distance).
+        # Mechanical cost of transport: sum |tau qd| over the hydraulic joints / (m g distance), with
+        # the plant's truth actuator torque (log.csv taut_*) and joint velocity (qd_*).
         work, dist = 0.0, 0.0
         for a, b in zip(w, w[1:]):
             dt = b["t_s"] - a["t_s"]
-            work += dt * sum(abs(b[k] * b["qd_" + k[4:]]) for k in b if k.startswith("tau_"))
+            work += dt * sum(abs(b[k] * b["qd_" + k[5:]]) for k in b if k.startswith("taut_"))
             dist += dt * math.hypot(b["vx_mps"], b["vy_mps"])
         return {"fell": rep["fell"], "fall_time_s": rep["fall_time_s"], "peak_fz_N": fz, "yaw_abs_max_rad": yaw,
                 "height_min_m": min(z) if z else None, "height_max_m": max(z) if z else None,
@@ -348,7 +350,8 @@ def agility(args, runner):
     out = {}
     for seed in seeds:
         runs = agility_runs(seed)
-        done = runner.map([(tag, text) for tag, _, text, _ in runs])
+        # 1 kHz logs: a touchdown's force peak lasts a few ms (100 Hz rows miss most of it).
+        done = runner.map([(tag, text, 1000) for tag, _, text, _ in runs])
         for (tag, what, _, ev), (rep, run_dir) in zip(runs, done):
             out.setdefault(what, {})[seed] = ev(rep, read_log(run_dir))
     with open(os.path.join(args.out, "agility.json"), "w") as f:

@@ -172,6 +172,7 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
         row.tau_Nm[i] = ctrl.torque().tau_Nm[i];
         row.tau_meas_Nm[i] = est.tau_meas_Nm[i];
         row.qd_true_rad_s[i] = g.qd_rad_s[i];
+        row.tau_true_Nm[i] = g.tau_Nm[i];
         row.spool_true[i] = g.spool[i];
       }
       row.stance = ctrl.torque().stance;
@@ -289,7 +290,8 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
          "vkin_x_l,vkin_y_l,vkin_z_l,vkin_x_r,vkin_y_r,vkin_z_r,fz_toe_l,fz_toe_r,fz_heel_l,fz_heel_r,";
   joint_columns("taum", ",");
   joint_columns("qd", ",");
-  joint_columns("spool", "\n");
+  joint_columns("spool", ",");
+  joint_columns("taut", "\n");
   char buf[64];
   auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, "%.6g,", v);
@@ -331,7 +333,7 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
         std::snprintf(buf, sizeof buf, ",%.6g", (*v)[f]);
         out << buf;
       }
-    for (const auto* a : {&r.tau_meas_Nm, &r.qd_true_rad_s, &r.spool_true})
+    for (const auto* a : {&r.tau_meas_Nm, &r.qd_true_rad_s, &r.spool_true, &r.tau_true_Nm})
       for (double v : *a) {
         std::snprintf(buf, sizeof buf, ",%.6g", v);
         out << buf;

@@ -2,6 +2,9 @@
 // cascade controller in one process; judged on the plant's ground truth.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+
 #include "control/controller/cascade_controller.h"
 #include "control/controller/load_controller_settings.h"
 #include "control/robot/load_robot_config.h"
@@ -94,6 +97,33 @@ TEST(ClosedLoop, SteppingInPlaceHydraulicKalmanFilter) {
   EXPECT_GT(r.metrics.height_min_m, 0.74);           // 0.749
   EXPECT_LT(r.metrics.roll_abs_max_rad, 0.1);        // 0.011-0.017
   EXPECT_LT(r.metrics.pitch_abs_max_rad, 0.2);       // 0.014-0.018: the passive-ankle stance pitches
+}
+
+// log.csv's truth actuator torque (taut_*, used by the mechanical cost of transport of
+// tools/scenario/locomotion_suite.py) is the plant's: it correlates with the torque the
+// controller measures from the chamber pressures, an independent path (sensor noise, the seal
+// friction and a sample of latency apart), joint by joint.
+TEST(ClosedLoop, LogCarriesThePlantsActuatorTorque) {
+  const Scenario sc = load_scenario(test::source_path("config/scenarios/walk_1mps.yaml"));
+  SilOptions o = options();
+  o.log_rate_Hz = 1000.0;
+  const SilResult r = run_sil(sc, o);
+  ASSERT_FALSE(r.metrics.fell);
+  ASSERT_GT(r.log.size(), 1000u);
+  const double n = static_cast<double>(r.log.size());
+  for (int j = 0; j < 8; ++j) {
+    double st = 0.0, sm = 0.0, stt = 0.0, smm = 0.0, stm = 0.0;
+    for (const LogRow& row : r.log) {
+      const double t = row.tau_true_Nm[j], m = row.tau_meas_Nm[j];
+      ASSERT_TRUE(std::isfinite(t));
+      st += t, sm += m, stt += t * t, smm += m * m, stm += t * m;
+    }
+    const double var_t = stt / n - (st / n) * (st / n), var_m = smm / n - (sm / n) * (sm / n);
+    const double corr = (stm / n - (st / n) * (sm / n)) / std::sqrt(var_t * var_m);
+    EXPECT_GT(std::sqrt(stt / n), 1.0) << "joint " << j;  // 6-69 Nm rms measured
+    EXPECT_GT(corr, 0.9) << "joint " << j;  // 0.952 (hip yaw) - 0.972 (knee) measured, seed 1
+    std::printf("joint %d: rms truth %.2f Nm, correlation with the pressure torque %.4f\n", j, std::sqrt(stt / n), corr);
+  }
 }
 
 TEST(ClosedLoop, WalksAtOneMetrePerSecondHydraulicKalmanFilter) {
