@@ -86,5 +86,30 @@ TEST(HeldOut, FortyFiveNewtonSecondPushesAtOneMetrePerSecond) {
   }
 }
 
+// A forward-velocity command profile COMMAND (scenario `command:` lines) walked for DURATION s.
+SilResult walk_run(const std::string& command, double duration_s) {
+  std::ostringstream text;
+  text << "name: walk\nduration_s: " << duration_s << "\nheight_m: 0.75\ncontroller: mpc_thoc\ncommand:\n"
+       << command << "plant:\n  actuator: hydraulic\n  seed: " << kHeldOutSeed << "\n";
+  return run_sil(parse_scenario(text.str(), "walk"), options());
+}
+
+// Backward walking at 0.5 m/s (quintic ramp over 2.5 s), the mean over the last 2 s (10-12 s)
+// within 0.05 m/s of the command: measured -0.484 / -0.483 / -0.482 m/s on seeds 101-103.
+TEST(HeldOut, WalksBackwardAtHalfAMetrePerSecond) {
+  const SilResult r = walk_run("  - {t: 0.0, vx: 0.0}\n  - {t: 2.5, vx: -0.5, shape: quintic}\n  - {t: 12.0, vx: -0.5}\n",
+                               12.0);
+  EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, -0.5, 0.05);
+}
+
+// A forward command step (no ramp) from standing to 0.5 m/s at 2 s: no fall, and the mean over
+// 6-8 s within 0.05 m/s of the command: measured 0.508 / 0.512 / 0.512 m/s on seeds 101-103.
+TEST(HeldOut, FollowsAForwardCommandStepOfHalfAMetrePerSecond) {
+  const SilResult r = walk_run("  - {t: 0.0, vx: 0.0}\n  - {t: 2.0, vx: 0.5, shape: step}\n  - {t: 8.0, vx: 0.5}\n", 8.0);
+  EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 0.5, 0.05);
+}
+
 }  // namespace
 }  // namespace strider::scenario
