@@ -105,6 +105,8 @@ foot_placement:
   max_integral_offset_m: 0.1
   # s, lag of the reference velocity the integral term compares with (not in the paper); 0: the command itself
   integral_reference_tau_s: 0
+  # m/s, speed deficit along the command beyond which the Raibert term sees the bound and the integral pauses (not in the paper); 0: unbounded
+  max_speed_deficit_mps: 0.5
 
 # Bezier swing trajectory, eq. 18.
 swing:

@@ -183,6 +183,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "m, largest foothold offset of the integral term (anti wind-up)"),
       field("foot_placement.integral_reference_tau_s", fp.integral_reference_tau_s, kNonNegative,
             "s, lag of the reference velocity the integral term compares with (not in the paper); 0: the command itself"),
+      field("foot_placement.max_speed_deficit_mps", fp.max_speed_deficit_mps, kNonNegative,
+            "m/s, speed deficit along the command beyond which the Raibert term sees the bound and the integral pauses (not in the paper); 0: unbounded"),
 
       field("swing.step_height_m", sw.step_height_m, kNonNegative,
             "m, control-point height H (eq. 18; apex 0.75 H), section 6: 0.15"),

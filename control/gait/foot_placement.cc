@@ -18,7 +18,11 @@ FootPlacement plan_foothold(const FootPlacementSettings& s, const FootPlacementI
   const Eigen::Vector3d e_x(std::cos(in.heading_rad), std::sin(in.heading_rad), 0.0), e_y(-e_x.y(), e_x.x(), 0.0);
   // Raibert term with its gain per heading-frame axis: k_x along the heading, k_y across
   // (equal gains: eq. 17's k (v_b - v_b_des) as written).
-  const Eigen::Vector3d dv = v_b - v_des;
+  Eigen::Vector3d dv = v_b - v_des;
+  // Speed deficit beyond max_speed_deficit_mps: the Raibert term sees the bound (along the command).
+  const double deficit = speed_deficit_mps(v_b, v_des);
+  if (s.max_speed_deficit_mps > 0.0 && deficit > s.max_speed_deficit_mps)
+    dv += (deficit - s.max_speed_deficit_mps) * v_des.normalized();
   if (s.k_raibert_lateral_s == s.k_raibert_s)
     out.raibert_W = s.k_raibert_s * dv;
   else
@@ -48,6 +52,13 @@ FootPlacement plan_foothold(const FootPlacementSettings& s, const FootPlacementI
   return out;
 }
 
+double speed_deficit_mps(const Eigen::Vector3d& v_W, const Eigen::Vector3d& v_des_W) {
+  const Eigen::Vector2d v_des = v_des_W.head<2>();
+  const double speed_des = v_des.norm();
+  if (!(speed_des > 0.0)) return 0.0;
+  return -(v_W.head<2>() - v_des).dot(v_des) / speed_des;
+}
+
 void VelocityErrorIntegral::update(const FootPlacementSettings& s, const Eigen::Vector3d& v_b_W,
                                    const Eigen::Vector3d& v_des_W, double dt_s) {
   // Implicit Euler of v_ref' = (v_des - v_ref) / tau (tau = 0: v_ref = v_des).
@@ -55,7 +66,9 @@ void VelocityErrorIntegral::update(const FootPlacementSettings& s, const Eigen::
     v_ref_W_ += dt_s / (s.integral_reference_tau_s + dt_s) * (v_des_W.head<2>() - v_ref_W_);
   else
     v_ref_W_ = v_des_W.head<2>();
-  integral_m_ += (v_b_W.head<2>() - v_ref_W_) * dt_s;
+  const Eigen::Vector3d v_ref(v_ref_W_.x(), v_ref_W_.y(), 0.0);
+  if (s.max_speed_deficit_mps <= 0.0 || speed_deficit_mps(v_b_W, v_ref) <= s.max_speed_deficit_mps)
+    integral_m_ += (v_b_W.head<2>() - v_ref_W_) * dt_s;
   const double offset = s.k_integral * integral_m_.norm();
   if (offset > s.max_integral_offset_m) integral_m_ *= s.max_integral_offset_m / offset;
 }

@@ -44,13 +44,29 @@ struct FootPlacementSettings {
   /// not integrated as if it were a steady bias (which then overshoots: lateral 0.5 m/s walked
   /// at 0.55 m/s, docs/controller.md). 0: v_ref = v_b_des.
   double integral_reference_tau_s = 0.0;
+  /// Largest speed deficit (m/s) the Raibert term and the integral act on, >= 0 (an addition;
+  /// 0: unbounded, eq. 17). The deficit is how much slower than commanded the base moves along
+  /// the command's direction, -(v_b - v_b_des) . v_b_des / |v_b_des|. Beyond the bound the
+  /// Raibert term sees the bound (the error across the command is kept) and the velocity-error
+  /// integral pauses (conditional integration). Why (docs/controller.md "Push recovery"): after a
+  /// backward push the unbounded term stepped far behind the CoM to regain the speed, and the
+  /// integral wound up over the deficit and kept the feet behind once the speed was back: the
+  /// robot overshot to about 2 m/s and pitched over (the limp ankle leaves pitch to the contact
+  /// forces, and |f_x| <= fore_aft_mu_scale mu f_z). A robot faster than commanded (a stop) is
+  /// not bounded: bounding it slowed the commanded stop.
+  double max_speed_deficit_mps = 0.0;
 };
+
+/// How much slower than v_des_W the horizontal velocity v_W moves along v_des_W's direction (m/s;
+/// negative: faster); 0 for a zero v_des_W. Only x-y are used.
+double speed_deficit_mps(const Eigen::Vector3d& v_W, const Eigen::Vector3d& v_des_W);
 
 /// Integral of the horizontal velocity error for the integral term; update at the planner rate.
 class VelocityErrorIntegral {
  public:
-  /// Moves v_ref toward v_b_des (integral_reference_tau_s), adds (v_b - v_ref) dt (x-y), then
-  /// clamps so |k_i * integral| <= max_integral_offset_m. Real-time safe.
+  /// Moves v_ref toward v_b_des (integral_reference_tau_s), adds (v_b - v_ref) dt (x-y) unless
+  /// the speed deficit against v_ref exceeds max_speed_deficit_mps (> 0), then clamps so
+  /// |k_i * integral| <= max_integral_offset_m. Real-time safe.
   void update(const FootPlacementSettings& s, const Eigen::Vector3d& v_b_W, const Eigen::Vector3d& v_des_W, double dt_s);
   void reset() {
     integral_m_.setZero();

@@ -197,5 +197,57 @@ TEST(FootPlacement, IntegralAgainstALaggedReferenceIgnoresTheLagOfACommandStep) 
   EXPECT_NEAR((lagged.offset_W(s) - before).y(), 0.1, 1e-4);
 }
 
+// The speed deficit is the shortfall along the command's direction (x-y only).
+TEST(FootPlacement, SpeedDeficitIsTheShortfallAlongTheCommand) {
+  const Eigen::Vector3d v_des(0.6, 0.8, 0.0);  // 1 m/s along (0.6, 0.8)
+  EXPECT_NEAR(speed_deficit_mps({0.0, 0.0, 5.0}, v_des), 1.0, 1e-15);
+  EXPECT_NEAR(speed_deficit_mps(0.25 * v_des, v_des), 0.75, 1e-15);
+  EXPECT_NEAR(speed_deficit_mps(2.0 * v_des, v_des), -1.0, 1e-15);              // faster: negative
+  EXPECT_NEAR(speed_deficit_mps(v_des + Eigen::Vector3d(0.8, -0.6, 0.0), v_des), 0.0, 1e-15);  // across
+  EXPECT_EQ(speed_deficit_mps({1.0, 2.0, 0.0}, Eigen::Vector3d::Zero()), 0.0);  // no command direction
+}
+
+// A deficit beyond max_speed_deficit_mps reaches the Raibert term at the bound, the part across
+// the command untouched; a robot faster than commanded is not bounded; 0 leaves eq. 17 as is.
+TEST(FootPlacement, SpeedDeficitBeyondTheBoundReachesTheRaibertTermAtTheBound) {
+  FootPlacementSettings s;
+  s.k_raibert_s = s.k_raibert_lateral_s = 0.2;
+  s.max_step_m = s.max_lateral_step_m = 10.0;  // no step clamp
+  s.max_speed_deficit_mps = 0.5;
+  FootPlacementInput in = base_input();
+  in.v_des_W = {1.0, 0.0, 0.0};
+  in.v_WB_W = {-0.4, 0.3, 0.0};  // 1.4 m/s short of the command, 0.3 m/s across it
+  EXPECT_LT((plan_foothold(s, in).raibert_W - 0.2 * Eigen::Vector3d(-0.5, 0.3, 0.0)).norm(), 1e-15);
+  in.v_WB_W = {0.7, 0.3, 0.0};  // within the bound: eq. 17's k (v_b - v_des)
+  EXPECT_LT((plan_foothold(s, in).raibert_W - 0.2 * Eigen::Vector3d(-0.3, 0.3, 0.0)).norm(), 1e-15);
+  in.v_WB_W = {2.5, 0.0, 0.0};  // faster than commanded (a stop): not bounded
+  EXPECT_LT((plan_foothold(s, in).raibert_W - 0.2 * Eigen::Vector3d(1.5, 0.0, 0.0)).norm(), 1e-15);
+  s.max_speed_deficit_mps = 0.0;
+  in.v_WB_W = {-0.4, 0.3, 0.0};
+  EXPECT_LT((plan_foothold(s, in).raibert_W - 0.2 * Eigen::Vector3d(-1.4, 0.3, 0.0)).norm(), 1e-15);
+}
+
+// The velocity-error integral pauses while the deficit exceeds the bound (conditional
+// integration) and integrates every other error as before.
+TEST(FootPlacement, IntegralPausesWhileTheDeficitExceedsTheBound) {
+  FootPlacementSettings s;
+  s.k_integral = 1.0;
+  s.max_integral_offset_m = 10.0;
+  s.max_speed_deficit_mps = 0.5;
+  VelocityErrorIntegral integ;
+  const Eigen::Vector3d v_des(1.0, 0.0, 0.0);
+  for (int k = 0; k < 100; ++k) integ.update(s, {0.2, 0.0, 0.0}, v_des, 0.01);  // 0.8 m/s short
+  EXPECT_EQ(integ.offset_W(s).norm(), 0.0);
+  for (int k = 0; k < 100; ++k) integ.update(s, {0.6, 0.0, 0.0}, v_des, 0.01);  // 0.4 m/s short
+  EXPECT_NEAR(integ.offset_W(s).x(), -0.4, 1e-12);
+  for (int k = 0; k < 100; ++k) integ.update(s, {1.8, 0.0, 0.0}, v_des, 0.01);  // 0.8 m/s fast
+  EXPECT_NEAR(integ.offset_W(s).x(), -0.4 + 0.8, 1e-12);
+  FootPlacementSettings unbounded = s;
+  unbounded.max_speed_deficit_mps = 0.0;
+  VelocityErrorIntegral plain;
+  for (int k = 0; k < 100; ++k) plain.update(unbounded, {0.2, 0.0, 0.0}, v_des, 0.01);
+  EXPECT_NEAR(plain.offset_W(unbounded).x(), -0.8, 1e-12);
+}
+
 }  // namespace
 }  // namespace strider::gait

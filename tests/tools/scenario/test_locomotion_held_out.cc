@@ -62,28 +62,32 @@ TEST(HeldOut, CaseBWithImuRollPitchBiasHalfADegree) {
   expect_case_b_thresholds(run_sil(sc, options()));
 }
 
-// Walking at 1 m/s, a 0.5 s push of IMPULSE N s in world direction DEG (0 = +x, forward), at 5 s.
-SilResult push_run(double deg, double impulse_Ns) {
-  const double a = deg * std::numbers::pi / 180.0, f = impulse_Ns / 0.5;
+// Walking at 1 m/s, a push of IMPULSE N s over DURATION s in world direction DEG (0 = +x,
+// forward), from 5 s.
+SilResult push_run(double deg, double impulse_Ns, double duration_s) {
+  const double a = deg * std::numbers::pi / 180.0, f = impulse_Ns / duration_s;
   std::ostringstream text;
   text << "name: push\nduration_s: 9.0\nheight_m: 0.75\ncontroller: mpc_thoc\ncommand:\n"
           "  - {t: 0.0, vx: 0.0}\n  - {t: 2.5, vx: 1.0, shape: quintic}\n  - {t: 9.0, vx: 1.0}\n"
-          "disturbances:\n  - {t0: 5.0, t1: 5.5, force_N: ["
-       << f * std::cos(a) << ", " << f * std::sin(a) << ", 0]}\nplant:\n  actuator: hydraulic\n  seed: "
-       << kHeldOutSeed << "\n";
+          "disturbances:\n  - {t0: 5.0, t1: "
+       << 5.0 + duration_s << ", force_N: [" << f * std::cos(a) << ", " << f * std::sin(a)
+       << ", 0]}\nplant:\n  actuator: hydraulic\n  seed: " << kHeldOutSeed << "\n";
   return run_sil(parse_scenario(text.str(), "push"), options());
 }
 
-// 45 N s (the floor for every direction) at 1 m/s survived forward, sideways and from
-// the front diagonals; measured on seed 101: these six survive, backward (180 deg) and the
-// back-right diagonal (225 deg) fall (docs/results.md "Beyond the paper": not reached yet).
-TEST(HeldOut, FortyFiveNewtonSecondPushesAtOneMetrePerSecond) {
-  for (const double deg : {0.0, 45.0, 90.0, 135.0, 270.0, 315.0}) {
-    const SilResult r = push_run(deg, 45.0);
-    ASSERT_EQ(r.metrics.disturbances.size(), 1u);
-    EXPECT_TRUE(r.metrics.disturbances[0].survived) << "45 N s push toward " << deg << " deg";
-    EXPECT_FALSE(r.metrics.fell) << deg << " deg: fell at " << r.metrics.fall_time_s.value_or(-1.0);
-  }
+// 45 N s (the floor for every direction) at 1 m/s, as 0.5 s and as 0.1 s pushes, in all
+// 8 directions. Measured on seed 101 (push from 5.0 s; docs/results.md "Beyond the paper"): the
+// smallest survived impulse is 67.5 N s (0.5 s, forward) and 46.4 N s (0.1 s, right);
+// before foot_placement.max_speed_deficit_mps backward fell at 33.8 / 26.3 N s.
+TEST(HeldOut, FortyFiveNewtonSecondPushesFromEverySideAtOneMetrePerSecond) {
+  for (const double duration_s : {0.5, 0.1})
+    for (int k = 0; k < 8; ++k) {
+      const double deg = 45.0 * k;
+      const SilResult r = push_run(deg, 45.0, duration_s);
+      ASSERT_EQ(r.metrics.disturbances.size(), 1u);
+      EXPECT_TRUE(r.metrics.disturbances[0].survived) << "45 N s over " << duration_s << " s toward " << deg << " deg";
+      EXPECT_FALSE(r.metrics.fell) << duration_s << " s, " << deg << " deg: fell at " << r.metrics.fall_time_s.value_or(-1.0);
+    }
 }
 
 // A forward-velocity command profile COMMAND (scenario `command:` lines) walked for DURATION s.
