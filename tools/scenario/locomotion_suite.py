@@ -10,7 +10,7 @@ robustness table (SIL lockstep, hydraulic, Kalman filter; metrics from the plant
 
 envelope: walk at --speed, push the base CoM in 8 world directions (0 = +x, 45 degree
 steps) and -z, for each push duration and gait phase (seconds added to the push start,
-t = 5 s), and bisect the impulse between the largest survived and the smallest fallen one
+2.5 s after the ramp to --speed ends: 5 s at 1 m/s, see ramp_s), and bisect the impulse between the largest survived and the smallest fallen one
 (to 2.5 N s, from 30 N s up). A direction's figure is the smallest over phases and seeds.
 Writes DIR/envelope.json, DIR/envelope.md (markdown table) and DIR/envelope_polar.png.
 
@@ -122,19 +122,31 @@ def mean(xs):
 # ---------------------------------------------------------------------------------------------
 # Push envelope
 
-PUSH_T0 = 5.0      # s: the walk is at speed from 2.5 s (quintic ramp) and settled by 5 s
+SETTLE_S = 2.5     # s at speed before the push (1 m/s: ramp to 2.5 s, push at 5 s)
 AFTER_S = 3.5      # s simulated after the push (the report's survival window is 3 s)
 START_NS = 30.0
 MAX_NS = 240.0
 RESOLUTION_NS = 2.5
 
 
+def ramp_s(speed):
+    """Quintic ramp time to `speed`: 2.5 s up to 1 m/s, growing with the square of the speed
+    above (2 m/s: 10 s; case A reaches 2 m/s after ~11 s). The walk of a steeper ramp fell
+    before any push (2 m/s in 2.5 s: at 2.15 s)."""
+    return 2.5 * max(1.0, abs(speed)) ** 2
+
+
+def push_start_s(speed, phase):
+    return ramp_s(speed) + SETTLE_S + phase
+
+
 def walk_command(speed):
-    return [(0.0, 0.0, 0.0, 0.0, "linear"), (2.5, speed, 0.0, 0.0, "quintic"), (60.0, speed, 0.0, 0.0, "linear")]
+    T = ramp_s(speed)
+    return [(0.0, 0.0, 0.0, 0.0, "linear"), (T, speed, 0.0, 0.0, "quintic"), (T + 60.0, speed, 0.0, 0.0, "linear")]
 
 
 def push_text(speed, direction, impulse, duration, phase, seed, plant=None):
-    t0 = PUSH_T0 + phase
+    t0 = push_start_s(speed, phase)
     f = impulse / duration
     if direction == "-z":
         fx, fy, fz = 0.0, 0.0, -f
@@ -160,8 +172,12 @@ def bisect_case(runner, speed, direction, duration, phase, seed):
     trials = []
 
     def ok(j):
-        rep, _ = runner.run(push_tag(speed, direction, j, duration, phase, seed),
-                            push_text(speed, direction, j, duration, phase, seed))
+        tag = push_tag(speed, direction, j, duration, phase, seed)
+        rep, _ = runner.run(tag, push_text(speed, direction, j, duration, phase, seed))
+        t0 = push_start_s(speed, phase)
+        if rep["fell"] and rep["fall_time_s"] is not None and rep["fall_time_s"] < t0:
+            sys.exit(f"locomotion_suite.py: {tag}: the walk at {speed:g} m/s fell at {rep['fall_time_s']:.2f} s, "
+                     f"before the push at {t0:g} s: no envelope at this speed")
         trials.append((j, survived(rep)))
         return trials[-1][1]
 
