@@ -82,6 +82,10 @@ gait:
   contact_on_N: 137.2023030679331
   # N, f_z below which contact is released, < contact_on_N
   contact_off_N: 68.60115153396654
+  # s, landing after a kinematic touchdown (not in the paper): the foot comes down at a bounded speed (landing.*) instead of being loaded, until force contact or this long; 0: off
+  landing_max_s: 0
+  # the other leg stays in stance until the landing is confirmed; false: it lifts off at the kinematic touchdown
+  landing_holds_liftoff: false
   # leg that swings first: 0 left, 1 right
   first_swing_leg: 0
 
@@ -120,6 +124,15 @@ swing:
   xy_end_phase: 0.9738670970113142
   # p1's x-y at p0 (x-y reference starts at rest, peaks mid-swing) instead of the paper's midpoint (starts at its peak)
   start_at_rest: true
+
+# Foot reference after a kinematic touchdown until force contact (gait.landing_max_s > 0; not in the paper).
+landing:
+  # m/s, largest downward foot speed of a landing
+  max_speed_mps: 0.8
+  # 1/s, landing speed per m of height above the target (ground less foot_placement.touchdown_depth_m)
+  approach_gain_per_s: 40
+  # 1/s, landing velocity error to acceleration feedforward of THOC's swing task
+  velocity_gain_per_s: 100
 
 # Estimator trust in a stance foot being at rest, from the gait timing (docs/estimation.md).
 stance_trust:

@@ -8,6 +8,7 @@
 #include "control/estimation/state_estimator.h"
 #include "control/gait/foot_placement.h"
 #include "control/gait/gait_settings.h"
+#include "control/gait/landing_reference.h"
 #include "control/gait/stance_ramp.h"
 #include "control/gait/swing_trajectory.h"
 #include "control/mpc/mpc_settings.h"
@@ -126,6 +127,7 @@ struct ControllerSettings {
   gait::GaitSettings gait;
   gait::FootPlacementSettings foot_placement;
   gait::SwingSettings swing;
+  gait::LandingSettings landing;  ///< foot reference while landing (gait.landing_max_s > 0)
   gait::StanceRampSettings stance_trust;  ///< gait timing -> estimator stance weight
   thoc::ThocSettings thoc;
   PostureIntegralSettings posture_integral;  ///< roll/pitch/yaw integral into THOC's eq. 24 (mpc_thoc only)

@@ -79,6 +79,7 @@ const std::map<std::string, std::string> kGroupDocs = {
     {"gait", "Gait scheduler: alternating single support (time-sharing control), section 6."},
     {"foot_placement", "Raibert foot placement, eq. 17."},
     {"swing", "Bezier swing trajectory, eq. 18."},
+    {"landing", "Foot reference after a kinematic touchdown until force contact (gait.landing_max_s > 0; not in the paper)."},
     {"stance_trust", "Estimator trust in a stance foot being at rest, from the gait timing (docs/estimation.md)."},
     {"thoc", "Task-hierarchical whole-body QP (THOC), section 5.3 (eq. 19-32), gains section 6 / docs/thoc.md."},
     {"lmpc", "LMPC baseline lower layer (lower_layer: lmpc): stance tau = -J' f_mpc + h, swing task-space PD."},
@@ -96,6 +97,7 @@ std::vector<Binding> bind(ControllerSettings& s) {
   auto& g = s.gait;
   auto& fp = s.foot_placement;
   auto& sw = s.swing;
+  auto& ld = s.landing;
   auto& st = s.stance_trust;
   auto& t = s.thoc;
   auto& l = s.lmpc;
@@ -164,6 +166,10 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "s, longest wait for contact past the nominal swing end before stance is forced"),
       field("gait.contact_on_N", g.contact_on_N, kNonNegative, "N, estimated f_z above which a swing foot is in contact"),
       field("gait.contact_off_N", g.contact_off_N, kNonNegative, "N, f_z below which contact is released, < contact_on_N"),
+      field("gait.landing_max_s", g.landing_max_s, kNonNegative,
+            "s, landing after a kinematic touchdown (not in the paper): the foot comes down at a bounded speed (landing.*) instead of being loaded, until force contact or this long; 0: off"),
+      field("gait.landing_holds_liftoff", g.landing_holds_liftoff,
+            "the other leg stays in stance until the landing is confirmed; false: it lifts off at the kinematic touchdown"),
       field("gait.first_swing_leg", g.first_swing_leg, closed(0, 1), "leg that swings first: 0 left, 1 right"),
 
       field("foot_placement.k_raibert_s", fp.k_raibert_s, kNonNegative,
@@ -196,6 +202,12 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "swing phase at which the x-y motion ends (x-y on phase min(m / e, 1), not in the paper); 1: eq. 18 on one clock"),
       field("swing.start_at_rest", sw.start_at_rest,
             "p1's x-y at p0 (x-y reference starts at rest, peaks mid-swing) instead of the paper's midpoint (starts at its peak)"),
+
+      field("landing.max_speed_mps", ld.max_speed_mps, kPositive, "m/s, largest downward foot speed of a landing"),
+      field("landing.approach_gain_per_s", ld.approach_gain_per_s, kPositive,
+            "1/s, landing speed per m of height above the target (ground less foot_placement.touchdown_depth_m)"),
+      field("landing.velocity_gain_per_s", ld.velocity_gain_per_s, kNonNegative,
+            "1/s, landing velocity error to acceleration feedforward of THOC's swing task"),
 
       field("stance_trust.ramp_in_s", st.ramp_in_s, kNonNegative,
             "s, trust in a stance foot rises 0 -> 1 over this time after touchdown (impact, settling)"),
@@ -388,6 +400,7 @@ void validate_all(const std::string& source, const ControllerSettings& s) {
   validated(source, "mpc", [&] { mpc::validate(s.mpc); });
   validated(source, "gait", [&] { gait::validate(s.gait); });
   validated(source, "swing", [&] { gait::SwingTrajectory check(s.swing); });  // its constructor validates
+  validated(source, "landing", [&] { gait::validate(s.landing); });
   validated(source, "stance_trust", [&] { gait::validate(s.stance_trust); });
   validated(source, "thoc", [&] { thoc::validate(s.thoc); });
   validated(source, "estimator.orientation", [&] { estimation::validate(s.estimator.orientation); });

@@ -4,6 +4,7 @@
 
 #include "control/controller/estimation_stage.h"
 #include "control/controller/model_state.h"
+#include "control/gait/landing_reference.h"
 #include "control/model/algorithms.h"
 
 namespace strider::controller {
@@ -15,6 +16,7 @@ WbcStage::WbcStage(const model::Model& model, const ControllerSettings& settings
       gait_(settings.gait),
       swing_{gait::SwingTrajectory(settings.swing), gait::SwingTrajectory(settings.swing)},
       thoc_(model, settings.thoc) {
+  gait::validate(settings.landing);
   for (int f = 0; f < kNumFeet; ++f) frame_[f] = model.frame_id(kContactFrames[f]);
   q_.setZero(model.nq);
   u_.setZero(model.nv);
@@ -72,21 +74,34 @@ const TorqueCommand& WbcStage::update(const EstimatedState& est, const MpcPlan& 
   const gait::GaitState& g = gait_.update(dt_s, fz, at_ground);
 
   // Swing trajectories: start at lift-off, follow the planner's foothold.
+  auto set_swing_reference = [&](int f, const gait::SwingPoint& sp) {
+    in_.swing[f].p_W_des = sp.p_W;
+    in_.swing[f].v_W_des = sp.v_W;
+    in_.swing[f].a_W_des = sp.a_W;
+    in_.swing[f].yaw_des_rad = plan.yaw_des_rad;
+    in_.swing[f].yaw_rate_des_radps = plan.base.w_WB_W_des.z();
+  };
+  constexpr std::uint8_t kTouchdownBits = gait::kEventTouchdown | gait::kEventTouchdownEarly | gait::kEventTouchdownLate;
   for (int f = 0; f < kNumFeet; ++f) {
     const gait::LegState& leg = g.legs[f];
-    in_.stance[f] = leg.phase == gait::LegPhase::kStance;
+    // A landing leg (kinematic touchdown not yet confirmed by force) is in stance for the gait and
+    // the MPC but, for THOC, a swing foot coming down at a bounded speed (gait/landing_reference.h):
+    // held as a contact it would be pushed down with the MPC's force and hit the ground at ~1 m/s
+    // (docs/controller.md "Touchdown force at speed").
+    in_.stance[f] = leg.phase == gait::LegPhase::kStance && !leg.landing;
+    if (leg.landing) {
+      // The landing target: the ground the other foot stood on at the touchdown, less the depth.
+      if (g.events[f] & kTouchdownBits)
+        z_land_target_W_m_[f] = est.z_sole_low_W_m[1 - f] - settings_.foot_placement.touchdown_depth_m;
+      continue;  // reference set below, from the whole-body model's foot velocity
+    }
     if (g.events[f] & gait::kEventLiftoff) {
       swing_[f].start(est.p_WA[f], plan.foothold_W[f], settings_.gait.swing_duration_s);
     } else if (leg.phase == gait::LegPhase::kSwing) {
       swing_[f].replan(plan.foothold_W[f], leg.swing_phase);
     }
     if (leg.phase == gait::LegPhase::kSwing) {
-      const gait::SwingPoint sp = leg.late_s > 0.0 ? swing_[f].evaluate_late(leg.late_s) : swing_[f].evaluate(leg.swing_phase);
-      in_.swing[f].p_W_des = sp.p_W;
-      in_.swing[f].v_W_des = sp.v_W;
-      in_.swing[f].a_W_des = sp.a_W;
-      in_.swing[f].yaw_des_rad = plan.yaw_des_rad;
-      in_.swing[f].yaw_rate_des_radps = plan.base.w_WB_W_des.z();
+      set_swing_reference(f, leg.late_s > 0.0 ? swing_[f].evaluate_late(leg.late_s) : swing_[f].evaluate(leg.swing_phase));
     }
   }
   in_.f_mpc = plan.f_mpc;
@@ -105,6 +120,15 @@ const TorqueCommand& WbcStage::update(const EstimatedState& est, const MpcPlan& 
   // Whole-body model at the estimate.
   model_state_from_estimate(est, q_, u_);
   model::compute_all(model_, data_, q_, u_);
+  // Landing feet: the reference from the whole-body model's foot velocity (gait/landing_reference.h).
+  for (int f = 0; f < kNumFeet; ++f) {
+    if (!g.legs[f].landing) continue;
+    model::contact_jacobian(model_, data_, frame_[f], Jc_);
+    Eigen::Vector3d v;
+    v.noalias() = Jc_.bottomRows<3>() * u_;
+    const Eigen::Vector3d p = model::frame_pose(model_, data_, frame_[f]).translation();
+    set_swing_reference(f, gait::landing_reference(settings_.landing, p, v, est.z_sole_low_W_m[f] - z_land_target_W_m_[f]));
+  }
 
   out_.t_s = est.t_s;
   out_.stance = in_.stance;

@@ -30,6 +30,8 @@ class WbcStage {
   const TorqueCommand& command() const { return out_; }
   const thoc::ThocOutput& thoc_output() const { return thoc_.output(); }
   const std::array<gait::SwingTrajectory, kNumFeet>& swing() const { return swing_; }
+  /// The lower layer's last input (stance roles, swing and landing references).
+  const thoc::ThocInput& thoc_input() const { return in_; }
   /// Latest swing reference of foot f (eq. 18 point), W; stale while the foot is in stance.
   const Eigen::Vector3d& swing_target(int f) const { return in_.swing[f].p_W_des; }
 
@@ -41,6 +43,7 @@ class WbcStage {
   model::Data data_;
   gait::GaitScheduler gait_;
   std::array<gait::SwingTrajectory, kNumFeet> swing_;
+  std::array<double, kNumFeet> z_land_target_W_m_{};  ///< landing target height (ground less touchdown depth)
   thoc::Thoc thoc_;
   PostureIntegral posture_integral_;
   thoc::ThocInput in_;

@@ -1,5 +1,6 @@
 add_library(strider_gait
   gait_scheduler.cc
+  landing_reference.cc
   foot_placement.cc
   stance_ramp.cc
   swing_trajectory.cc)

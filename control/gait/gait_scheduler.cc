@@ -20,6 +20,7 @@ void validate(const GaitSettings& s) {
   if (!(s.late_touchdown_max_s >= 0.0)) fail("late_touchdown_max_s", ">= 0 s");
   if (!(s.contact_off_N >= 0.0)) fail("contact_off_N", ">= 0 N");
   if (!(s.contact_on_N > s.contact_off_N)) fail("contact_on_N", "> contact_off_N");
+  if (!(s.landing_max_s >= 0.0)) fail("landing_max_s", ">= 0 s (0: off)");
   if (s.first_swing_leg != kLeft && s.first_swing_leg != kRight) fail("first_swing_leg", "0 (left) or 1 (right)");
 }
 
@@ -29,7 +30,7 @@ GaitScheduler::GaitScheduler(const GaitSettings& settings) : settings_(settings)
 }
 
 void GaitScheduler::reset() {
-  state_ = GaitState{};
+  state_ = GaitState{};  // both legs in stance, in (force) contact, not landing
   state_.next_swing_leg = settings_.first_swing_leg;
   requested_mode_ = GaitMode::kStand;
 }
@@ -49,6 +50,7 @@ void GaitScheduler::lift_off(int leg) {
   l.time_in_phase_s = 0.0;
   l.swing_phase = 0.0;
   l.late_s = 0.0;
+  l.landing = false;
   state_.swing_leg = leg;
   state_.events[leg] |= kEventLiftoff;
 }
@@ -59,6 +61,8 @@ void GaitScheduler::touch_down(int leg, std::uint8_t event) {
   l.time_in_phase_s = 0.0;
   l.swing_phase = 0.0;
   l.late_s = 0.0;
+  // Down by kinematic evidence alone (no force contact, not forced): a landing, when enabled.
+  l.landing = settings_.landing_max_s > 0.0 && event != kEventTouchdownForced && !l.force_contact;
   state_.swing_leg = -1;
   state_.next_swing_leg = 1 - leg;
   state_.double_support_s = 0.0;
@@ -76,7 +80,13 @@ const GaitState& GaitScheduler::update(double dt_s, const std::array<double, kNu
     LegState& l = state_.legs[i];
     l.contact = l.contact ? fz_est_N[i] > settings_.contact_off_N : fz_est_N[i] > settings_.contact_on_N;
     l.contact = l.contact || at_ground[i];
+    l.force_contact = l.force_contact ? fz_est_N[i] > settings_.contact_off_N : fz_est_N[i] > settings_.contact_on_N;
     l.time_in_phase_s += dt_s;
+    // A landing ends when the force estimate confirms the contact, or after landing_max_s.
+    if (l.landing && (l.force_contact || l.time_in_phase_s >= settings_.landing_max_s - 1e-9)) {
+      l.landing = false;
+      state_.events[i] |= kEventLandingConfirmed;
+    }
   }
 
   // 2. Swing leg: touchdown early / nominal / late, or forced after the extension limit.
@@ -99,8 +109,10 @@ const GaitState& GaitScheduler::update(double dt_s, const std::array<double, kNu
   }
 
   // 3. Double support: the next leg lifts off after the double-support time (walking only).
-  //    A touchdown in this tick with zero double support hands over in the same tick.
-  if (state_.swing_leg < 0 && state_.mode == GaitMode::kWalk &&
+  //    A touchdown in this tick with zero double support hands over in the same tick; a landing
+  //    leg holds the hand-over until it is confirmed (landing_holds_liftoff).
+  const bool landing_any = settings_.landing_holds_liftoff && (state_.legs[kLeft].landing || state_.legs[kRight].landing);
+  if (state_.swing_leg < 0 && state_.mode == GaitMode::kWalk && !landing_any &&
       state_.double_support_s >= double_support_duration_s() - 1e-9) {
     lift_off(state_.next_swing_leg);
   }

@@ -29,6 +29,7 @@ enum GaitEvent : std::uint8_t {
   kEventTouchdownEarly = 1 << 2,    ///< contact detected before the nominal end
   kEventTouchdownLate = 1 << 3,     ///< contact detected during the extension past the end
   kEventTouchdownForced = 1 << 4,   ///< no contact within late_touchdown_max_s: stance forced
+  kEventLandingConfirmed = 1 << 5,  ///< a landing ended: force contact, or landing_max_s passed
 };
 
 struct LegState {
@@ -38,6 +39,8 @@ struct LegState {
   double late_s = 0.0;           ///< time past the nominal swing end (extension), 0 otherwise
   bool contact = true;           ///< hysteresis-filtered contact detection from f_z estimate
   bool stance_from_reset = true; ///< in the stance it had at reset (no swing since): settled on the ground
+  bool force_contact = true;     ///< hysteresis on the force estimate alone (no kinematic evidence)
+  bool landing = false;          ///< stance after a kinematic touchdown, not yet confirmed by force (landing_max_s)
 };
 
 struct GaitState {
@@ -61,7 +64,8 @@ class GaitScheduler {
 
   /// Advance by dt_s with the estimated normal force of each foot (N, left/right) and, optionally,
   /// kinematic contact evidence (a foot that has reached the ground plane counts as in contact
-  /// whatever its force estimate). Real-time safe. Returns the new state (also state()).
+  /// whatever its force estimate; with landing_max_s > 0 such a touchdown starts a landing).
+  /// Real-time safe. Returns the new state (also state()).
   const GaitState& update(double dt_s, const std::array<double, kNumFeet>& fz_est_N,
                           const std::array<bool, kNumFeet>& at_ground = {false, false});
 
@@ -72,6 +76,8 @@ class GaitScheduler {
 
   const GaitState& state() const { return state_; }
   const GaitSettings& settings() const { return settings_; }
+  /// A leg is landing (LegState::landing): in stance for the timing, not yet loaded.
+  bool landing(int leg) const { return state_.legs[leg].landing; }
   /// Double-support duration after each touchdown (s): (stance - swing) / 2.
   double double_support_duration_s() const;
   /// Expected swing duration (s): expected_touchdown_phase * swing_duration_s.

@@ -26,6 +26,16 @@ struct GaitSettings {
   /// f_z > contact_on_N, released when f_z < contact_off_N. contact_on_N > contact_off_N >= 0.
   double contact_on_N = 60.0;
   double contact_off_N = 25.0;
+  /// Landing after a kinematic touchdown (s), >= 0; 0: off (a kinematic touchdown is a full
+  /// stance at once, as before). On, a swing ended by kinematic evidence alone (at_ground while the
+  /// force estimate is below contact_on_N) is a stance of the timing with LegState::landing set:
+  /// the controller keeps the foot descending at a bounded speed instead of loading it, and the
+  /// other leg does not lift off until the landing is confirmed (force estimate above
+  /// contact_on_N) or has lasted landing_max_s. Not in the paper.
+  double landing_max_s = 0.0;
+  /// With landing on: the other leg stays in stance (does not lift off) until the landing is
+  /// confirmed; false: it lifts off at the kinematic touchdown, as without landing.
+  bool landing_holds_liftoff = false;
   /// Leg that swings first when walking starts from standing: 0 left, 1 right.
   int first_swing_leg = 0;
 };

@@ -22,7 +22,7 @@ std::array<double, kNumFeet> stance_ramp(const GaitScheduler& gait, const Stance
   std::array<double, kNumFeet> w{};
   for (int f = 0; f < kNumFeet; ++f) {
     const LegState& leg = gait.state().legs[f];
-    if (leg.phase != LegPhase::kStance) continue;
+    if (leg.phase != LegPhase::kStance || leg.landing) continue;  // a landing foot is no reference yet
     // The stance held since reset is settled; any other began at a touchdown.
     const double in = leg.stance_from_reset ? 1.0 : ramp(leg.time_in_phase_s, s.ramp_in_s);
     const double to_liftoff = gait.time_to_liftoff_s(f);

@@ -116,6 +116,75 @@ TEST(GaitScheduler, KinematicGroundEvidenceCountsAsContactFromTheEarlyPhase) {
   EXPECT_EQ(g2.state().swing_leg, kLeft);
 }
 
+// Landing (landing_max_s > 0): a kinematic touchdown without force contact is a stance of the
+// timing marked landing, ended by force contact or after landing_max_s; with
+// landing_holds_liftoff the other leg stays down meanwhile. A force touchdown is no landing.
+TEST(GaitScheduler, KinematicTouchdownWithoutForceIsALandingUntilForceContact) {
+  GaitSettings s;
+  s.landing_max_s = 0.03;
+  s.landing_holds_liftoff = true;
+  GaitScheduler g(s);
+  g.set_mode(GaitMode::kWalk);
+  g.update(kDt, {kLoad, kLoad});  // left lifts off
+  ASSERT_EQ(g.state().swing_leg, kLeft);
+  int k = 1;
+  for (; k * kDt <= 0.25; ++k) {  // kinematic evidence from 0.15 s (m = 0.6), no force
+    const GaitState& st = g.update(kDt, {kAir, kLoad}, {k * kDt >= 0.15 - 1e-12, false});
+    if (st.events[kLeft] & kEventTouchdownEarly) break;
+  }
+  EXPECT_NEAR(k * kDt, 0.15, 1e-9);
+  const LegState& left = g.state().legs[kLeft];
+  EXPECT_EQ(left.phase, LegPhase::kStance);
+  EXPECT_TRUE(left.landing);
+  EXPECT_TRUE(g.landing(kLeft));
+  EXPECT_EQ(g.state().swing_leg, -1);  // the right leg waits for the confirmation
+  // 10 ms of air, then the force estimate crosses contact_on_N: confirmed, the right leg lifts off.
+  for (int j = 0; j < 5; ++j) {
+    g.update(kDt, {kAir, kLoad});
+    ASSERT_TRUE(g.landing(kLeft)) << j;
+    ASSERT_EQ(g.state().legs[kRight].phase, LegPhase::kStance) << j;
+  }
+  const GaitState& st = g.update(kDt, {kLoad, kLoad});
+  EXPECT_TRUE(st.events[kLeft] & kEventLandingConfirmed);
+  EXPECT_FALSE(g.landing(kLeft));
+  EXPECT_EQ(g.state().swing_leg, kRight);
+  EXPECT_TRUE(st.events[kRight] & kEventLiftoff);
+}
+
+TEST(GaitScheduler, LandingEndsAfterItsLimitAndDoesNotHoldTheOtherLegByDefault) {
+  GaitSettings s;
+  s.landing_max_s = 0.02;  // landing_holds_liftoff false: the right leg lifts off at once
+  GaitScheduler g(s);
+  g.set_mode(GaitMode::kWalk);
+  g.update(kDt, {kLoad, kLoad});
+  for (int k = 1; k * kDt <= 0.25 && g.state().swing_leg == kLeft; ++k)
+    g.update(kDt, {kAir, kLoad}, {k * kDt >= 0.15 - 1e-12, false});
+  ASSERT_TRUE(g.landing(kLeft));
+  EXPECT_EQ(g.state().swing_leg, kRight);
+  int ticks = 0;
+  while (g.landing(kLeft) && ticks < 100) {
+    g.update(kDt, {kAir, kAir});
+    ++ticks;
+  }
+  EXPECT_EQ(ticks, 10);  // 0.02 s of 2 ms ticks, no force contact
+  // A touchdown on force is no landing; nor is anything with the landing off (the default).
+  GaitSettings off;
+  GaitScheduler g2(off);
+  g2.set_mode(GaitMode::kWalk);
+  g2.update(kDt, {kLoad, kLoad});
+  for (int k = 1; k * kDt <= 0.25 && g2.state().swing_leg == kLeft; ++k)
+    g2.update(kDt, {kAir, kLoad}, {k * kDt >= 0.15 - 1e-12, false});
+  EXPECT_EQ(g2.state().legs[kLeft].phase, LegPhase::kStance);
+  EXPECT_FALSE(g2.landing(kLeft));
+  GaitScheduler g3(s);
+  g3.set_mode(GaitMode::kWalk);
+  Ground ground;
+  ground.ground_after_s = 0.20;
+  run(g3, ground, 0.21);
+  EXPECT_EQ(g3.state().legs[kLeft].phase, LegPhase::kStance);
+  EXPECT_FALSE(g3.landing(kLeft));
+}
+
 TEST(GaitScheduler, LateTouchdownExtendsThenAcceptsLateContact) {
   GaitSettings s;
   GaitScheduler g(s);
@@ -245,6 +314,14 @@ TEST(GaitScheduler, InvalidSettingsNameTheField) {
   s = GaitSettings{};
   s.expected_touchdown_phase = 0.0;  // in (0, 1]
   EXPECT_THROW(GaitScheduler{s}, std::invalid_argument);
+  s = GaitSettings{};
+  s.landing_max_s = -0.01;  // >= 0
+  try {
+    GaitScheduler g(s);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("landing_max_s"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -21,6 +21,25 @@ TEST(StanceRamp, StandingFromResetIsTrusted) {
   EXPECT_DOUBLE_EQ(trust[1], 1.0);
 }
 
+// A landing foot (kinematic touchdown, no force yet: GaitSettings::landing_max_s) is no
+// velocity reference: weight 0 until the landing is confirmed, then the ramp-in.
+TEST(StanceRamp, LandingFootIsNotTrusted) {
+  GaitSettings gs;
+  gs.landing_max_s = 0.05;
+  GaitScheduler g(gs);
+  g.set_mode(GaitMode::kWalk);
+  g.update(kDt, {400.0, 400.0});  // left lifts off
+  for (int k = 1; k * kDt <= 0.25 && g.state().swing_leg == kLeft; ++k)
+    g.update(kDt, {0.0, 400.0}, {k * kDt >= 0.15 - 1e-12, false});
+  ASSERT_TRUE(g.landing(kLeft));
+  StanceRampSettings ts;
+  ts.ramp_in_s = 0.0;  // a confirmed stance is trusted at once
+  EXPECT_EQ(stance_ramp(g, ts)[kLeft], 0.0);
+  g.update(kDt, {400.0, 400.0});  // force contact: confirmed
+  ASSERT_FALSE(g.landing(kLeft));
+  EXPECT_GT(stance_ramp(g, ts)[kLeft], 0.0);
+}
+
 TEST(StanceRamp, RampsAfterTouchdownAndBeforeLiftoff) {
   GaitSettings gs;  // T_sw = T_st = 0.25 s: no double support, lift-off at the other's touchdown
   GaitScheduler g(gs);
