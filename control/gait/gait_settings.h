@@ -29,9 +29,9 @@ struct GaitSettings {
   /// Landing after a kinematic touchdown (s), >= 0; 0: off (a kinematic touchdown is a full
   /// stance at once, as before). On, a swing ended by kinematic evidence alone (at_ground while the
   /// force estimate is below contact_on_N) is a stance of the timing with LegState::landing set:
-  /// the controller keeps the foot descending at a bounded speed instead of loading it, and the
-  /// other leg does not lift off until the landing is confirmed (force estimate above
-  /// contact_on_N) or has lasted landing_max_s. Not in the paper.
+  /// the controller keeps the foot descending at a bounded speed instead of loading it until the
+  /// landing is confirmed (force estimate above contact_on_N) or has lasted landing_max_s (with
+  /// landing_holds_liftoff, the other leg does not lift off until then). Not in the paper.
   double landing_max_s = 0.0;
   /// With landing on: the other leg stays in stance (does not lift off) until the landing is
   /// confirmed; false: it lifts off at the kinematic touchdown, as without landing.
