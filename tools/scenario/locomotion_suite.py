@@ -10,8 +10,8 @@ robustness table (SIL lockstep, hydraulic, Kalman filter; metrics from the plant
 
 envelope: walk at --speed, push the base CoM in 8 world directions (0 = +x, 45 degree
 steps) and -z, for each push duration and gait phase (seconds added to the push start,
-2.5 s after the ramp to --speed ends: 5 s at 1 m/s, see ramp_s), and bisect the impulse between the largest survived and the smallest fallen one
-(to 2.5 N s, from 30 N s up). A direction's figure is the smallest over phases and seeds.
+2.5 s after the ramp to --speed ends: 5 s at 1 m/s, see ramp_s), and bisect the impulse
+between the largest survived and the smallest fallen one (to 2.5 N s, from 30 N s up). A direction's figure is the smallest over phases and seeds.
 Writes DIR/envelope.json, DIR/envelope.md (markdown table) and DIR/envelope_polar.png.
 
 agility: the issue's table runs (ramp to 3 m/s, turning at 1.5 m/s, stop from 2 / 2.5 m/s,

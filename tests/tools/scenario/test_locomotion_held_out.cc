@@ -62,17 +62,25 @@ TEST(HeldOut, CaseBWithImuRollPitchBiasHalfADegree) {
   expect_case_b_thresholds(run_sil(sc, options()));
 }
 
+// A velocity command profile COMMAND (scenario `command:` lines) walked for DURATION s on the
+// held-out seed, with optional `disturbances:` lines.
+SilResult walk_run(const std::string& command, double duration_s, const std::string& disturbances = "") {
+  std::ostringstream text;
+  text << "name: walk\nduration_s: " << duration_s << "\nheight_m: 0.75\ncontroller: mpc_thoc\ncommand:\n"
+       << command << (disturbances.empty() ? "" : "disturbances:\n") << disturbances
+       << "plant:\n  actuator: hydraulic\n  seed: " << kHeldOutSeed << "\n";
+  return run_sil(parse_scenario(text.str(), "walk"), options());
+}
+
 // Walking at 1 m/s, a push of IMPULSE N s over DURATION s in world direction DEG (0 = +x,
 // forward), from 5 s.
 SilResult push_run(double deg, double impulse_Ns, double duration_s) {
   const double a = deg * std::numbers::pi / 180.0, f = impulse_Ns / duration_s;
-  std::ostringstream text;
-  text << "name: push\nduration_s: 9.0\nheight_m: 0.75\ncontroller: mpc_thoc\ncommand:\n"
-          "  - {t: 0.0, vx: 0.0}\n  - {t: 2.5, vx: 1.0, shape: quintic}\n  - {t: 9.0, vx: 1.0}\n"
-          "disturbances:\n  - {t0: 5.0, t1: "
-       << 5.0 + duration_s << ", force_N: [" << f * std::cos(a) << ", " << f * std::sin(a)
-       << ", 0]}\nplant:\n  actuator: hydraulic\n  seed: " << kHeldOutSeed << "\n";
-  return run_sil(parse_scenario(text.str(), "push"), options());
+  std::ostringstream push;
+  push << "  - {t0: 5.0, t1: " << 5.0 + duration_s << ", force_N: [" << f * std::cos(a) << ", " << f * std::sin(a)
+       << ", 0]}\n";
+  return walk_run("  - {t: 0.0, vx: 0.0}\n  - {t: 2.5, vx: 1.0, shape: quintic}\n  - {t: 9.0, vx: 1.0}\n", 9.0,
+                  push.str());
 }
 
 // 45 N s (the floor for every direction) at 1 m/s, as 0.5 s and as 0.1 s pushes, in all
@@ -88,14 +96,6 @@ TEST(HeldOut, FortyFiveNewtonSecondPushesFromEverySideAtOneMetrePerSecond) {
       EXPECT_TRUE(r.metrics.disturbances[0].survived) << "45 N s over " << duration_s << " s toward " << deg << " deg";
       EXPECT_FALSE(r.metrics.fell) << duration_s << " s, " << deg << " deg: fell at " << r.metrics.fall_time_s.value_or(-1.0);
     }
-}
-
-// A forward-velocity command profile COMMAND (scenario `command:` lines) walked for DURATION s.
-SilResult walk_run(const std::string& command, double duration_s) {
-  std::ostringstream text;
-  text << "name: walk\nduration_s: " << duration_s << "\nheight_m: 0.75\ncontroller: mpc_thoc\ncommand:\n"
-       << command << "plant:\n  actuator: hydraulic\n  seed: " << kHeldOutSeed << "\n";
-  return run_sil(parse_scenario(text.str(), "walk"), options());
 }
 
 // Backward walking at 0.5 m/s (quintic ramp over 2.5 s), the mean over the last 2 s (10-12 s)
