@@ -137,8 +137,9 @@ std::vector<TruthSample> read_truth_csv(const std::string& path, std::vector<Log
     toe_heel[f][0] = c.at(path, std::string("f_") + side[f] + "_toe_W_x_N");
     toe_heel[f][1] = c.at(path, std::string("f_") + side[f] + "_heel_W_x_N");
   }
-  std::array<int, 8> qd{}, tau{};
+  std::array<int, 8> q{}, qd{}, tau{};
   for (int j = 0; j < 8; ++j) {
+    q[j] = c.at(path, "q_" + std::string(robot::kHydraulicJointNames[j]) + "_rad");
     qd[j] = c.at(path, "qd_" + std::string(robot::kHydraulicJointNames[j]) + "_rad_s");
     tau[j] = c.at(path, "tau_" + std::string(robot::kHydraulicJointNames[j]) + "_Nm");
   }
@@ -168,6 +169,7 @@ std::vector<TruthSample> read_truth_csv(const std::string& path, std::vector<Log
         row.fz_heel_true_N[f] = heel.z();
       }
       for (int j = 0; j < 8; ++j) {
+        row.q_true_rad[j] = r[q[j]];
         row.qd_true_rad_s[j] = r[qd[j]];
         row.tau_true_Nm[j] = r[tau[j]];
       }

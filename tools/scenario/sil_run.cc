@@ -172,6 +172,7 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
         row.tau_Nm[i] = ctrl.torque().tau_Nm[i];
         row.tau_meas_Nm[i] = est.tau_meas_Nm[i];
         row.qd_true_rad_s[i] = g.qd_rad_s[i];
+        row.q_true_rad[i] = g.q_rad[i];
         row.tau_true_Nm[i] = g.tau_Nm[i];
         row.spool_true[i] = g.spool[i];
       }
@@ -291,7 +292,8 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
   joint_columns("taum", ",");
   joint_columns("qd", ",");
   joint_columns("spool", ",");
-  joint_columns("taut", "\n");
+  joint_columns("taut", ",");
+  joint_columns("qt", "\n");
   char buf[64];
   auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, "%.6g,", v);
@@ -333,7 +335,7 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
         std::snprintf(buf, sizeof buf, ",%.6g", (*v)[f]);
         out << buf;
       }
-    for (const auto* a : {&r.tau_meas_Nm, &r.qd_true_rad_s, &r.spool_true, &r.tau_true_Nm})
+    for (const auto* a : {&r.tau_meas_Nm, &r.qd_true_rad_s, &r.spool_true, &r.tau_true_Nm, &r.q_true_rad})
       for (double v : *a) {
         std::snprintf(buf, sizeof buf, ",%.6g", v);
         out << buf;

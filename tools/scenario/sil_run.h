@@ -29,6 +29,7 @@ struct LogRow {
   std::array<double, 8> tau_Nm{};                      ///< commanded joint torques
   std::array<double, 8> tau_meas_Nm{};                 ///< joint torques from the chamber pressures (sensors)
   std::array<double, 8> qd_true_rad_s{};               ///< ground truth joint velocities (plant)
+  std::array<double, 8> q_true_rad{};                  ///< ground truth joint positions (plant)
   std::array<double, 8> tau_true_Nm{};                 ///< ground truth actuator torques at the joints (plant)
   std::array<double, 8> spool_true{};                  ///< ground truth valve spool positions, -1..1 (plant)
   std::array<bool, 2> stance{};

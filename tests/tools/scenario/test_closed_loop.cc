@@ -102,7 +102,8 @@ TEST(ClosedLoop, SteppingInPlaceHydraulicKalmanFilter) {
 // log.csv's truth actuator torque (taut_*, used by the mechanical cost of transport of
 // tools/scenario/locomotion_suite.py) is the plant's: it correlates with the torque the
 // controller measures from the chamber pressures, an independent path (sensor noise, the seal
-// friction and a sample of latency apart), joint by joint.
+// friction and a sample of latency apart), joint by joint. Its truth joint angle (qt_*) is
+// checked against the truth joint velocity.
 TEST(ClosedLoop, LogCarriesThePlantsActuatorTorque) {
   const Scenario sc = load_scenario(test::source_path("config/scenarios/walk_1mps.yaml"));
   SilOptions o = options();
@@ -123,6 +124,15 @@ TEST(ClosedLoop, LogCarriesThePlantsActuatorTorque) {
     EXPECT_GT(std::sqrt(stt / n), 1.0) << "joint " << j;  // 6-69 Nm rms measured
     EXPECT_GT(corr, 0.9) << "joint " << j;  // 0.952 (hip yaw) - 0.972 (knee) measured, seed 1
     std::printf("joint %d: rms truth %.2f Nm, correlation with the pressure torque %.4f\n", j, std::sqrt(stt / n), corr);
+    // Truth joint angle (qt_*): its central difference is the truth joint velocity (qd_*).
+    double err2 = 0.0, qd2 = 0.0;
+    for (std::size_t i = 1; i + 1 < r.log.size(); ++i) {
+      const double dq = (r.log[i + 1].q_true_rad[j] - r.log[i - 1].q_true_rad[j]) /
+                        (r.log[i + 1].truth.t_s - r.log[i - 1].truth.t_s);
+      err2 += (dq - r.log[i].qd_true_rad_s[j]) * (dq - r.log[i].qd_true_rad_s[j]);
+      qd2 += r.log[i].qd_true_rad_s[j] * r.log[i].qd_true_rad_s[j];
+    }
+    EXPECT_LT(std::sqrt(err2 / qd2), 0.1) << "joint " << j << ": qt_ is not the integral of qd_";
   }
 }
 
