@@ -26,6 +26,8 @@ ground_contact_clearance_m: 0.011732433509198278
 stance_trust_from_contact_force: false
 # joint torque from pressures less the actuators' modelled seal friction; false: pressures only
 subtract_seal_friction: false
+# leg odometry: the foot rolls on its sole about its long axis, the ankle moving at w_roll x sole_height_m; false: ankle at rest in stance
+rolling_foot_odometry: true
 # plan eq. 17 for the stance leg during the other's swing, so its swing starts toward a foothold
 plan_next_while_swinging: true
 # eq. 17 at the base position predicted for the touchdown (p + v t_left); false: the present one (paper)

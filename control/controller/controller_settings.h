@@ -118,6 +118,9 @@ struct ControllerSettings {
   /// The joint torque measurement takes the actuators' modelled seal friction off the pressure
   /// force (robot config friction); false: tau = r (p_A A_A - p_B A_B), the seals' share included
   bool subtract_seal_friction = false;
+  /// Leg odometry with the foot rolling on its sole about its long axis (the ankle moves at
+  /// w_roll x sole_height_m over the contact line); false: the ankle is at rest in stance
+  bool rolling_foot_odometry = true;
   /// In single support, plan eq. 17 for the stance leg too, so its swing starts toward a foothold
   /// (false: it starts toward its own stance position and the first replan, up to one MPC period
   /// later, moves the target by a whole step with the foot's velocity kept at 0)

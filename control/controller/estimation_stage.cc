@@ -30,6 +30,7 @@ EstimationStage::EstimationStage(const model::Model& model, const robot::RobotCo
       touchdown_clearance_m_(settings.touchdown_clearance_m),
       stance_trust_from_contact_force_(settings.stance_trust_from_contact_force),
       subtract_seal_friction_(settings.subtract_seal_friction),
+      rolling_foot_odometry_(settings.rolling_foot_odometry),
       sole_height_m_(settings.sole_height_m),
       l_toe_m_(settings.mpc.l_toe_m),
       l_heel_m_(settings.mpc.l_heel_m) {
@@ -48,6 +49,7 @@ EstimationStage::EstimationStage(const model::Model& model, const robot::RobotCo
   q_.setZero(model.nq);
   u_.setZero(model.nv);
   Jc_.setZero(4, model.nv);
+  J_frame_.setZero(6, model.nv);
 }
 
 void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematics& feet, double dt_s) {
@@ -86,6 +88,27 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
     z_sole_low_B_m_[f] = p_BF_W.z() + std::min(z_toe, z_heel);
     // Joint-rate part only (J_a qdot_a), as the filter expects.
     feet[f].v_BF_B = R_BW * (Jc_.bottomRows<3>().rightCols<kNumJoints>() * s.qd_rad_s);
+    Eigen::Vector3d v_roll_B = Eigen::Vector3d::Zero();  // the ankle's rolling velocity, B
+    if (rolling_foot_odometry_) {
+      // The filter takes the ankle to be at rest in stance. The foot stands on its toe and heel
+      // spheres and has no roll joint: as the leg tilts sideways the foot rolls on them about its
+      // long axis, about the contact line sole_height_m below the ankle, which then moves at
+      // v_A = (w_F . x_F) x_F x r_CA (pure rolling; 8-10 % of the lateral speed, docs/estimation.md).
+      // Counted as foot velocity relative to the base: v_WB = v_A - R (w x p_BF + v_BF), below
+      // once the foot's load is known.
+      model::frame_jacobian(model_, data_, frame_[f], J_frame_);
+      const Eigen::Vector3d w_F_W = J_frame_.topRows<3>() * u_;
+      // On flat ground the toe-heel line lies level and the contact line is straight below the
+      // ankle: the level heading of the foot's x axis and a vertical lever (a pitched foot's own
+      // x axis would pick up its yaw rate as roll).
+      const Eigen::Vector2d x_h = R_WFoot.col(0).head<2>();
+      const double n = x_h.norm();
+      if (n > 1e-6) {
+        const Eigen::Vector3d x_F_W(x_h.x() / n, x_h.y() / n, 0.0);
+        const Eigen::Vector3d v_A_W = (w_F_W.dot(x_F_W) * x_F_W).cross(Eigen::Vector3d(0.0, 0.0, sole_height_m_));
+        v_roll_B = R_BW * v_A_W;
+      }
+    }
 
     // Contact wrench from the leg's measured torques: J_ca' f = M_a udot + h_a - tau, with
     // M_a udot from the momentum observer (residual r = J_ca' f: tau_model = tau + r), or
@@ -99,6 +122,10 @@ void EstimationStage::kinematics(const SensorFrame& s, estimation::FeetKinematic
     const estimation::ContactForceEstimate& c = contact_[f].update(J_ca_T, tau_meas, tau_model, dt_s);
     state_.f_c_est[f] = c.f_c;
     contact_probability[f] = c.probability;
+    // A foot rolls over the ground only while it is loaded: weighted by the force-based contact
+    // probability (contact_off_N .. contact_on_N -> 0 .. 1), an unloading foot that tips as it
+    // lifts off adds nothing (unweighted, a 30 N s push from behind-right at 1 m/s fell).
+    feet[f].v_BF_B -= c.probability * v_roll_B;
   }
   // The filter takes stance from the gait (contact state driven by the force estimate,
   // with hysteresis and kinematic touchdown gates, weighted by the stance timing:

@@ -54,12 +54,14 @@ class EstimationStage {
   double touchdown_clearance_m_;
   bool stance_trust_from_contact_force_;
   bool subtract_seal_friction_;
+  bool rolling_foot_odometry_;
   double sole_height_m_, l_toe_m_, l_heel_m_;  ///< sole below the ankle, toe / heel ahead of / behind it (m)
   std::array<double, kNumFeet> z_sole_low_B_m_{};  ///< lower of toe and heel relative to the base, W-aligned
   std::array<double, kNumFeet> stance_trust_{1.0, 1.0};
   std::array<int, kNumFeet> frame_{};
   Eigen::VectorXd q_, u_;
   Eigen::MatrixXd Jc_;
+  Eigen::MatrixXd J_frame_;  ///< 6 x nv frame Jacobian of a foot (rolling odometry)
   EstimatedState state_;
   int bad_ticks_ = 0;
 };

@@ -109,6 +109,29 @@ TEST(HeldOut, WalksBackwardAtHalfAMetrePerSecond) {
 
 // A forward command step (no ramp) from standing to 0.5 m/s at 2 s: no fall, and the mean over
 // 6-8 s within 0.05 m/s of the command: measured 0.508 / 0.512 / 0.512 m/s on seeds 101-103.
+// Sideways at 0.5 m/s: the issue asks for the command within 0.05 m/s. The lateral speed is
+// what the estimator reads: with the ankle taken to be at rest in stance (rolling_foot_odometry
+// off) it read 10 % low (0.497 against the true 0.550 m/s, seed 101), the foot rolling on its
+// toe and heel spheres as the leg tilts; the rolling model reads 0.497 against the true 0.505.
+TEST(HeldOut, WalksSidewaysAtHalfAMetrePerSecondAndReadsItsSpeed) {
+  const SilResult r = walk_run("  - {t: 0.0, vy: 0.0}\n  - {t: 2.5, vy: 0.5, shape: quintic}\n  - {t: 12.0, vy: 0.5}\n",
+                               12.0);
+  ASSERT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  double vy_true = 0.0, vy_est = 0.0;
+  int n = 0;
+  for (const LogRow& row : r.log) {
+    if (row.truth.t_s < 10.0) continue;
+    vy_true += row.truth.v_WB_W.y();
+    vy_est += row.v_est_W.y();
+    ++n;
+  }
+  ASSERT_GT(n, 100);
+  vy_true /= n;
+  vy_est /= n;
+  EXPECT_NEAR(vy_true, 0.5, 0.03) << "true lateral speed over 10-12 s";
+  EXPECT_NEAR(vy_est, vy_true, 0.015) << "estimated lateral speed against the truth over 10-12 s";
+}
+
 TEST(HeldOut, FollowsAForwardCommandStepOfHalfAMetrePerSecond) {
   const SilResult r = walk_run("  - {t: 0.0, vx: 0.0}\n  - {t: 2.0, vx: 0.5, shape: step}\n  - {t: 8.0, vx: 0.5}\n", 8.0);
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
