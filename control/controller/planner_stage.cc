@@ -114,6 +114,10 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
       plan_.foothold_W[f] = est.p_WA[f];
     }
     in_.p_WF_W[f] = swinging ? plan_.foothold_W[f] : est.p_WA[f];
+    // The strip-foot cone's frame (eq. 14b-c): a swing foot lands at the desired yaw (THOC's swing
+    // yaw task); a stance foot's yaw is the base yaw plus its hip yaw (exact for an upright leg,
+    // the leg's roll and pitch tilt it by less than a hundredth of a radian at walking poses).
+    in_.yaw_WF_rad[f] = swinging ? yaw_des_ : b.rpy_rad.z() + est.q_rad[4 * f];
   }
   gait.predict_contacts(dt, s.mpc.horizon_prediction, in_.contacts);
 

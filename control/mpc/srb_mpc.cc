@@ -204,7 +204,7 @@ void SrbMpc::build_constraints(const MpcInput& in) {
         // Eq. 14a as bounds, eq. 14b-c as rows.
         p.lb(col + 3) = settings_.fz_min_N;
         p.ub(col + 3) = settings_.fz_max_N;
-        add_strip_foot_cone_rows(settings_, r_in, col, p.C, p.l_in, p.u_in);
+        add_strip_foot_cone_rows(settings_, in.yaw_WF_rad[i], r_in, col, p.C, p.l_in, p.u_in);
         r_in += kConeRowsPerFoot;
       } else {
         // Eq. 15: the swing foot's wrench of this move is zero.

@@ -36,6 +36,9 @@ struct MpcInput {
   /// Foot contact point (ankle ground projection) in W (m): stance foot's current point,
   /// swing foot's planned foothold. Left, right.
   std::array<Eigen::Vector3d, 2> p_WF_W{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  /// Foot yaw about W z (rad), the frame of its strip-foot cone (eq. 14b-c): stance foot's
+  /// present yaw, swing foot's yaw at touchdown. Left, right.
+  std::array<double, 2> yaw_WF_rad{0.0, 0.0};
   gait::ContactSchedule contacts;  ///< needs contacts.steps >= N_p
 };
 

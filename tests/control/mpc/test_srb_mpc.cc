@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -61,7 +62,7 @@ TEST(SrbMpc, UnconstrainedSolutionEqualsClosedFormAndBatchLeastSquares) {
     for (int c = 0; c < n_c; ++c)
       for (int i = 0; i < 2; ++i) {
         const Eigen::Vector4d f = U_qp.segment<4>(kInputDim * c + 4 * i);
-        EXPECT_LT(strip_foot_cone_residual(s, f), -1.0) << "a constraint is within 1 N of active";
+        EXPECT_LT(strip_foot_cone_residual(s, f, 0.0), -1.0) << "a constraint is within 1 N of active";
       }
 
     // Independent condensing: Theta column by column from unit inputs, Psi from x0 = e_i.
@@ -151,6 +152,7 @@ TEST(SrbMpc, ConstraintsAndGaitEqualityHoldOnRandomDisturbedStates) {
       in.desired.w_WB_W = {0.0, 0.0, 0.5 * u(rng)};
       in.p_WF_W[0] = {0.2 * u(rng), 0.1 + 0.05 * u(rng), 0.0};
       in.p_WF_W[1] = {0.2 * u(rng), -0.1 + 0.05 * u(rng), 0.0};
+      in.yaw_WF_rad = {1.6 * u(rng), 1.6 * u(rng)};  // turned feet: eq. 14b-c in each foot's frame
       in.contacts = random_schedule(rng, n_p);
       const MpcOutput& out = mpc.update(in);
       ASSERT_EQ(out.status, MpcStatus::kOk) << "trial " << trial << " qp " << qp::to_string(out.qp_status);
@@ -161,7 +163,7 @@ TEST(SrbMpc, ConstraintsAndGaitEqualityHoldOnRandomDisturbedStates) {
           const Eigen::Vector4d f = U.segment<4>(kInputDim * c + 4 * i);
           if (in.contacts.stance[c][i]) {
             // Violation tolerance: QP feasibility 1e-9 per unit row norm, rows have norm <= 1/L_heel.
-            EXPECT_LE(strip_foot_cone_residual(s, f), 1e-6) << "trial " << trial << " move " << c;
+            EXPECT_LE(strip_foot_cone_residual(s, f, in.yaw_WF_rad[i]), 1e-6) << "trial " << trial << " move " << c;
           } else {
             EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-9) << "swing foot wrench not zero, trial " << trial;
           }
@@ -202,7 +204,7 @@ TEST(SrbMpc, YawMomentConeIsActiveForALargeYawError) {
   double best = 1e9;
   for (int i = 0; i < 2; ++i) {
     const Eigen::Vector4d f = out.f_c.segment<4>(4 * i);
-    EXPECT_LE(strip_foot_cone_residual(s, f), 1e-6);
+    EXPECT_LE(strip_foot_cone_residual(s, f, 0.0), 1e-6);
     const double toe = std::abs(f(0) / s.l_toe_m + f(2)) - s.mu * f(3);
     const double heel = std::abs(-f(0) / s.l_heel_m + f(2)) - s.mu * f(3);
     best = std::min({best, std::abs(toe), std::abs(heel)});
@@ -229,9 +231,9 @@ TEST(SrbMpc, ForeAftMuScaleMovesOnlyTheFxBound) {
   s.mu = 0.4;
   s.fore_aft_mu_scale = 1.3;
   const double fz = 400.0;
-  EXPECT_LE(strip_foot_cone_residual(s, {0.0, 1.29 * 0.4 * fz, 0.0, fz}), 0.0);
-  EXPECT_NEAR(strip_foot_cone_residual(s, {0.0, -1.31 * 0.4 * fz, 0.0, fz}), 0.01 * 0.4 * fz, 1e-9);
-  EXPECT_NEAR(strip_foot_cone_residual(s, {0.0, 0.0, 1.01 * 0.4 * fz, fz}), 0.01 * 0.4 * fz, 1e-9);
+  EXPECT_LE(strip_foot_cone_residual(s, {0.0, 1.29 * 0.4 * fz, 0.0, fz}, 0.0), 0.0);
+  EXPECT_NEAR(strip_foot_cone_residual(s, {0.0, -1.31 * 0.4 * fz, 0.0, fz}, 0.0), 0.01 * 0.4 * fz, 1e-9);
+  EXPECT_NEAR(strip_foot_cone_residual(s, {0.0, 0.0, 1.01 * 0.4 * fz, fz}, 0.0), 0.01 * 0.4 * fz, 1e-9);
 
   // In the QP: a large forward velocity error, weighted well above section 6's 1e3, asks for
   // more f_x than friction allows; the solution sits on the f_x rows, which the scale moves by
@@ -249,7 +251,7 @@ TEST(SrbMpc, ForeAftMuScaleMovesOnlyTheFxBound) {
     ASSERT_EQ(out.status, MpcStatus::kOk);
     for (int i = 0; i < 2; ++i) {
       const Eigen::Vector4d f = out.f_c.segment<4>(4 * i);
-      EXPECT_LE(strip_foot_cone_residual(sk, f), 1e-6);
+      EXPECT_LE(strip_foot_cone_residual(sk, f, 0.0), 1e-6);
       EXPECT_NEAR(f(1), scales[k] * sk.mu * f(3), 1e-6) << "f_x not at its friction bound, scale " << scales[k];
     }
     ratio[k] = (out.f_c(1) + out.f_c(5)) / (out.f_c(3) + out.f_c(7));
@@ -306,4 +308,41 @@ TEST(SrbMpc, InvalidSettingsNameTheField) {
 }
 
 }  // namespace
+
+TEST(SrbMpc, StripFootConeActsInTheFootsFrame) {
+  // A foot turned by 90 degrees: its fore-aft direction is W y, its lateral direction -W x.
+  // Independent check: rotate the world force into the foot by hand and evaluate the foot-frame
+  // rows of eq. 14b-c for a foot along W x.
+  MpcSettings s;
+  s.mu = 0.4;
+  s.fore_aft_mu_scale = 0.6;
+  const double fz = 400.0, half_pi = std::numbers::pi / 2.0;
+  // W y is fore-aft: bound 0.6 mu f_z = 96 N; W x is lateral: bound mu f_z = 160 N.
+  EXPECT_LE(strip_foot_cone_residual(s, {0.0, 0.0, 95.0, fz}, half_pi), 0.0);
+  EXPECT_NEAR(strip_foot_cone_residual(s, {0.0, 0.0, 97.0, fz}, half_pi), 1.0, 1e-9);
+  EXPECT_LE(strip_foot_cone_residual(s, {0.0, 150.0, 0.0, fz}, half_pi), 0.0);
+  // Along W x (yaw 0) the same forces read the other way round.
+  EXPECT_NEAR(strip_foot_cone_residual(s, {0.0, 150.0, 0.0, fz}, 0.0), 150.0 - 96.0, 1e-9);
+  // Random wrenches and yaws against the hand rotation.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 200; ++k) {
+    const double yaw = 3.0 * u(rng);
+    const Eigen::Vector4d f_W(30.0 * u(rng), 200.0 * u(rng), 200.0 * u(rng), 400.0 + 100.0 * u(rng));
+    const double c = std::cos(yaw), sn = std::sin(yaw);
+    const Eigen::Vector4d f_F(f_W(0), c * f_W(1) + sn * f_W(2), -sn * f_W(1) + c * f_W(2), f_W(3));
+    EXPECT_NEAR(strip_foot_cone_residual(s, f_W, yaw), strip_foot_cone_residual(s, f_F, 0.0), 1e-9) << "yaw " << yaw;
+  }
+  // The rows the QP gets agree with the residual: C f within [l, u] exactly when it is <= 0.
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(kConeRowsPerFoot, 4);
+  Eigen::VectorXd l = Eigen::VectorXd::Zero(kConeRowsPerFoot), up = Eigen::VectorXd::Zero(kConeRowsPerFoot);
+  add_strip_foot_cone_rows(s, half_pi, 0, 0, C, l, up);
+  for (const Eigen::Vector4d& f : {Eigen::Vector4d(0.0, 0.0, 95.0, fz), Eigen::Vector4d(0.0, 0.0, 97.0, fz),
+                                  Eigen::Vector4d(0.0, 150.0, 0.0, fz), Eigen::Vector4d(12.0, 100.0, 0.0, fz)}) {
+    const Eigen::VectorXd v = C * f;
+    const bool inside = ((v - l).minCoeff() >= 0.0) && ((up - v).minCoeff() >= 0.0);
+    EXPECT_EQ(inside, strip_foot_cone_residual(s, f, half_pi) <= 0.0) << f.transpose();
+  }
+}
+
 }  // namespace strider::mpc

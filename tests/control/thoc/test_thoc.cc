@@ -98,9 +98,12 @@ TEST_F(ThocTest, SatisfiesWholeBodyDynamicsAndEq32) {
 
 TEST_F(ThocTest, RespectsTorqueLimitsAndFrictionCone) {
   const ThocSettings& s = thoc.settings();
-  // Eq. 14a-c written out directly (independent of the solver's row builder).
-  auto cone_violation = [&](const Eigen::Vector4d& w) {
-    const double tz = w[0], fx = w[1], fy = w[2], fz = w[3], mf = s.mu * fz;
+  // Eq. 14a-c written out directly (independent of the solver's row builder), in the foot's
+  // frame: the world force rotated by hand by the stance foot's yaw (the random poses turn it).
+  auto cone_violation = [&](const Eigen::Vector4d& w, int foot) {
+    const Eigen::Matrix3d R = model::frame_pose(model, data, model.frame_id(foot == 0 ? "l_ankle_pitch" : "r_ankle_pitch")).linear();
+    const double yaw = std::atan2(R(1, 0), R(0, 0)), c = std::cos(yaw), sn = std::sin(yaw);
+    const double tz = w[0], fx = c * w[1] + sn * w[2], fy = -sn * w[1] + c * w[2], fz = w[3], mf = s.mu * fz;
     double v = std::max({s.fz_min_N - fz, fz - s.fz_max_N, std::abs(fx) - mf, std::abs(fy) - mf,
                          std::abs(tz / s.l_toe_m + fy) - mf, std::abs(-tz / s.l_heel_m + fy) - mf});
     return std::max(v, 0.0);
@@ -119,7 +122,7 @@ TEST_F(ThocTest, RespectsTorqueLimitsAndFrictionCone) {
       EXPECT_LE(std::abs(out.tau_Nm[i]), model.limits.tau_max_Nm[i] + 1e-6) << model.joint_names[i];
     for (int f = 0; f < 2; ++f)
       if (in.stance[f]) {
-        EXPECT_LT(cone_violation(out.f_total.segment<4>(4 * f)), 1e-6);
+        EXPECT_LT(cone_violation(out.f_total.segment<4>(4 * f), f), 1e-6);
       }
   }
 }
