@@ -18,6 +18,7 @@ ServoStage::ServoStage(const robot::RobotConfig& robot, const ControllerSettings
   for (int j = 0; j < kNumJoints; ++j) {
     actuators_.push_back(robot.actuators[j]);
     servo_.emplace_back(robot.actuators[j], robot.servo_law[j]);
+    extrapolate_velocity_[j] = robot.servo_law[j].extrapolate_velocity;
   }
 }
 
@@ -42,7 +43,7 @@ const ActuatorCommand& ServoStage::update(const TorqueCommand& torque, const Sen
       in.p_A_Pa = p.p_A_Pa;
       in.p_B_Pa = p.p_B_Pa;
       in.q_rad += in.qd_rad_s * dt_s;
-      if (have_prev_) in.qd_rad_s += s.qd_rad_s[j] - qd_prev_rad_s_[j];
+      if (have_prev_ && extrapolate_velocity_[j]) in.qd_rad_s += s.qd_rad_s[j] - qd_prev_rad_s_[j];
     }
     const hydraulics::ServoOutput o = servo_[j].update(in, dt_s);
     out_.spool[j] = o.spool;

@@ -2,6 +2,7 @@
 // The 1 kHz servo layer: the hydraulic torque servo law per joint (desired
 // torque -> spool with chamber-pressure feedback and flow compensation) and the
 // foot-pitch motors (level in swing, limp in stance). Real-time safe.
+#include <array>
 #include <vector>
 
 #include "control/controller/controller_settings.h"
@@ -37,6 +38,7 @@ class ServoStage {
   int command_delay_ticks_;
   std::vector<robot::HydraulicActuatorParams> actuators_;  // sized in the constructor
   JointVector qd_prev_rad_s_ = JointVector::Zero();        ///< last tick's measured velocity (prediction)
+  std::array<bool, kNumJoints> extrapolate_velocity_{};    ///< per joint, robot servo_law
   bool have_prev_ = false;
   std::vector<hydraulics::HydraulicServoLaw> servo_;       // sized in the constructor
   ActuatorCommand out_;

@@ -176,28 +176,29 @@ SensorSpecs read_sensors(MapReader r) {
   return s;
 }
 
-// Shared gains, kp per joint kind ({hip_yaw, hip_roll, hip_pitch, knee}: left and right alike;
-// kHydraulicJointNames lists the left leg's four, then the right leg's in the same order).
+// Shared gains; kp, flow_compensation and extrapolate_velocity per joint kind ({hip_yaw,
+// hip_roll, hip_pitch, knee}: left and right alike; kHydraulicJointNames lists the left leg's
+// four, then the right leg's in the same order).
 std::array<ServoLawParams, kNumHydraulicJoints> read_servo_law(MapReader r) {
   constexpr int kPerLeg = kNumHydraulicJoints / 2;
-  std::array<ServoLawParams, kNumHydraulicJoints> out;
-  MapReader kp = r.map("kp");
-  for (int i = 0; i < kPerLeg; ++i) {
-    const std::string kind(kHydraulicJointNames[i].substr(2));  // drop "l_"
-    out[i].kp = out[i + kPerLeg].kp = kp.number(kind, 0.0, 100.0, "a gain in [0, 100]");
-  }
-  kp.finish();
   ServoLawParams s;
   s.ki_per_s = r.number("ki_per_s", 0.0, 1e4, "a gain in [0, 1e4] 1/s");
   s.integrator_limit = r.number("integrator_limit", 0.0, 1.0, "a spool bound in [0, 1]");
-  s.flow_compensation = r.number("flow_compensation", 0.0, 1.0, "a fraction in [0, 1]");
   s.friction_compensation = r.number("friction_compensation", 0.0, 1.0, "a fraction in [0, 1]");
   s.spool_limit = r.number("spool_limit", 0.01, 1.0, "a spool bound in [0.01, 1]");
-  r.finish();
-  for (ServoLawParams& joint : out) {
-    s.kp = joint.kp;
-    joint = s;
+  std::array<ServoLawParams, kNumHydraulicJoints> out;
+  out.fill(s);
+  MapReader kp = r.map("kp"), flow = r.map("flow_compensation"), extrapolate = r.map("extrapolate_velocity");
+  for (int i = 0; i < kPerLeg; ++i) {
+    const std::string kind(kHydraulicJointNames[i].substr(2));  // drop "l_"
+    out[i].kp = out[i + kPerLeg].kp = kp.number(kind, 0.0, 100.0, "a gain in [0, 100]");
+    out[i].flow_compensation = out[i + kPerLeg].flow_compensation = flow.number(kind, 0.0, 1.0, "a fraction in [0, 1]");
+    out[i].extrapolate_velocity = out[i + kPerLeg].extrapolate_velocity = extrapolate.boolean(kind);
   }
+  kp.finish();
+  flow.finish();
+  extrapolate.finish();
+  r.finish();
   return out;
 }
 

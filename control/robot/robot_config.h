@@ -167,6 +167,9 @@ struct ServoLawParams {
   double ki_per_s = 0.0;                 ///< integral gain on the same normalised error, 1/s
   double integrator_limit = 0.0;         ///< |integral term| bound, spool units
   double flow_compensation = 1.0;        ///< fraction of the piston-velocity flow fed forward (0..1)
+  /// Close the loop on the velocity extrapolated one period ahead (v + (v - v_prev)) behind the
+  /// bus delay; false: on the measured velocity (ServoStage, docs/controller.md "Latency chain")
+  bool extrapolate_velocity = true;
   double friction_compensation = 0.0;    ///< fraction of the modelled seal friction added to the force set-point (0..1)
   double spool_limit = 1.0;              ///< |spool command| bound (0..1]
 };

@@ -1,10 +1,13 @@
 // The servo stage's foot-pitch motors: level in swing with damping on the foot's pitch rate in
 // the world, limp in stance. Checked against the law written out by hand from the sagittal chain.
+// And the per-joint velocity extrapolation of the hydraulic servo's prediction.
 #include "control/controller/servo_stage.h"
 #include "control/robot/load_robot_config.h"
 #include "tests/support/test_paths.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace strider::controller {
 namespace {
@@ -55,6 +58,39 @@ TEST(ServoStage, StanceFootIsLimp) {
   x.s.ankle_q_rad[1] = 0.4;  // right foot in stance, pitched: no stiffness
   x.s.ankle_qd_rad_s[1] = 2.0;
   EXPECT_NEAR(servo.update(x.torque, x.s, x.est, 1e-3).ankle_tau_Nm[1], -0.6, 1e-12);
+}
+
+// servo_law.extrapolate_velocity per joint: with it the servo closes its loop on v + (v - v_prev)
+// (the velocity when the command acts, one bus period on), without it on the measured v. The
+// flow compensation then feeds forward less for a joint speeding up, and the same for a joint at
+// steady speed; the joints that keep it are unaffected.
+TEST(ServoStage, VelocityExtrapolationIsPerJoint) {
+  Fixture x;
+  x.torque.stance = {true, true};
+  robot::RobotConfig off = x.robot;
+  ASSERT_TRUE(off.servo_law[1].extrapolate_velocity);  // l_hip_roll
+  off.servo_law[1].extrapolate_velocity = false;
+  ServoStage with(x.robot, x.settings), without(off, x.settings);
+  for (int j = 0; j < kNumJoints; ++j) {
+    x.s.q_rad[j] = 0.1;
+    x.s.p_A_Pa[j] = 8.0e6;
+    x.s.p_B_Pa[j] = 9.0e6;
+  }
+  x.s.qd_rad_s[1] = 0.2;
+  x.s.qd_rad_s[3] = 0.2;
+  with.update(x.torque, x.s, x.est, 1e-3);
+  without.update(x.torque, x.s, x.est, 1e-3);
+  // Steady speed: the extrapolation adds nothing, the commands agree.
+  EXPECT_NEAR(with.update(x.torque, x.s, x.est, 1e-3).spool[1], without.update(x.torque, x.s, x.est, 1e-3).spool[1], 1e-12);
+  // Speeding up on both joints: hip roll (extrapolation off) opens less than with it; the knee,
+  // which keeps it, opens the same in both stages.
+  x.s.qd_rad_s[1] = 0.4;
+  x.s.qd_rad_s[3] = 0.4;
+  const ActuatorCommand a = with.update(x.torque, x.s, x.est, 1e-3);
+  const ActuatorCommand b = without.update(x.torque, x.s, x.est, 1e-3);
+  EXPECT_GT(a.spool[1], b.spool[1] + 1e-4);
+  EXPECT_LT(std::abs(a.spool[1]), 0.9);  // not saturated
+  EXPECT_NEAR(a.spool[3], b.spool[3], 1e-12);
 }
 
 }  // namespace

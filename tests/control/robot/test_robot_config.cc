@@ -125,6 +125,28 @@ TEST_F(BadFile, ServoGainPerJointKindBothSidesAndNamedWhenMissing) {
   EXPECT_NE(msg.find("servo_law.kp.hip_pitch: missing"), std::string::npos) << msg;
 }
 
+TEST_F(BadFile, FlowCompensationAndExtrapolationPerJointKind) {
+  YAML::Node root = YAML::LoadFile(kYaml);
+  root["urdf"] = kUrdf;
+  root["servo_law"]["flow_compensation"]["hip_roll"] = 0.4;
+  root["servo_law"]["extrapolate_velocity"]["knee"] = false;
+  const auto path = (dir_ / "robot.yaml").string();
+  std::ofstream(path) << YAML::Dump(root);
+  const RobotConfig cfg = load_robot_config(path);
+  for (int side : {0, 4}) {
+    EXPECT_DOUBLE_EQ(cfg.servo_law[side + 1].flow_compensation, 0.4);
+    EXPECT_DOUBLE_EQ(cfg.servo_law[side + 2].flow_compensation, 1.0);
+    EXPECT_FALSE(cfg.servo_law[side + 3].extrapolate_velocity);
+    EXPECT_TRUE(cfg.servo_law[side + 2].extrapolate_velocity);
+  }
+  auto msg = error_after([](YAML::Node& r) { r["servo_law"]["flow_compensation"] = 1.0; });
+  EXPECT_NE(msg.find("servo_law.flow_compensation"), std::string::npos) << msg;
+  msg = error_after([](YAML::Node& r) { r["servo_law"]["flow_compensation"]["knee"] = 1.5; });
+  EXPECT_NE(msg.find("servo_law.flow_compensation.knee"), std::string::npos) << msg;
+  msg = error_after([](YAML::Node& r) { r["servo_law"]["extrapolate_velocity"].remove("hip_yaw"); });
+  EXPECT_NE(msg.find("servo_law.extrapolate_velocity.hip_yaw: missing"), std::string::npos) << msg;
+}
+
 TEST_F(BadFile, MissingField) {
   const auto msg = error_after([](YAML::Node& r) { r["actuators"]["l_knee"]["cylinder"].remove("bore_m"); });
   EXPECT_NE(msg.find("actuators.l_knee.cylinder.bore_m: missing"), std::string::npos) << msg;

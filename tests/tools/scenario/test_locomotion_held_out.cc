@@ -132,6 +132,34 @@ TEST(HeldOut, WalksSidewaysAtHalfAMetrePerSecondAndReadsItsSpeed) {
   EXPECT_NEAR(vy_est, vy_true, 0.015) << "estimated lateral speed against the truth over 10-12 s";
 }
 
+// Turning at 0.8 rad/s while walking at 1.5 m/s (the yaw-rate command a quintic 0 -> 0.8 over
+// 6-7 s). Before session 10 every seed fell 0.6-1.2 s into the full rate (the strip-foot cone
+// in W, the hip yaw's flow compensation oscillating on a light load: docs/results.md). Measured
+// on seed 101: 0.804 rad/s over 9-12 s, no fall; the speed stays low (1.24 m/s), not asserted.
+TEST(HeldOut, TurnsAtPointEightRadiansPerSecondWalkingAtOnePointFiveMetresPerSecond) {
+  const SilResult r = walk_run(
+      "  - {t: 0.0, vx: 0.0}\n  - {t: 4.0, vx: 1.5, shape: quintic}\n  - {t: 6.0, vx: 1.5}\n"
+      "  - {t: 7.0, vx: 1.5, wz: 0.8, shape: quintic}\n  - {t: 12.0, vx: 1.5, wz: 0.8}\n",
+      12.0);
+  ASSERT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  double yaw_9 = 0.0, yaw = 0.0, t_9 = 0.0, t = 0.0, prev = 0.0;
+  bool started = false;
+  for (const LogRow& row : r.log) {
+    if (row.truth.t_s < 9.0) continue;
+    const double y = row.truth.rpy_rad.z();
+    if (!started) {
+      yaw_9 = yaw = prev = y;
+      t_9 = row.truth.t_s;
+      started = true;
+    }
+    yaw += std::remainder(y - prev, 2.0 * std::numbers::pi);  // unwrapped
+    prev = y;
+    t = row.truth.t_s;
+  }
+  ASSERT_GT(t - t_9, 2.5);
+  EXPECT_NEAR((yaw - yaw_9) / (t - t_9), 0.8, 0.05) << "true yaw rate over 9-12 s";
+}
+
 TEST(HeldOut, FollowsAForwardCommandStepOfHalfAMetrePerSecond) {
   const SilResult r = walk_run("  - {t: 0.0, vx: 0.0}\n  - {t: 2.0, vx: 0.5, shape: step}\n  - {t: 8.0, vx: 0.5}\n", 8.0);
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);

@@ -118,6 +118,11 @@ servo_law:
   kp: {hip_yaw: 0.11069887057911987, hip_roll: 0.11069887057911987, hip_pitch: 0.16, knee: 0.20908661336166795}  # per joint kind, left and right alike: spool per (force error / stall force); see docs/plant.md
   ki_per_s: 22.338073225576462   # integral zero at ki/kp = 107 rad/s (knee) to 202 rad/s (hip yaw, roll)
   integrator_limit: 0.2
-  flow_compensation: 1.0
+  # Per joint kind. The hip yaw's load can be light (a swinging leg about its vertical axis, a stance
+  # foot slipping in yaw): flow compensation on the extrapolated velocity is then a loop of gain
+  # fc through the bus delay, z^3 - 2 fc z + fc = 0, unstable for fc > 0.33 (docs/results.md, the
+  # turn); on the measured velocity z^2 = fc, stable below 1.
+  flow_compensation: {hip_yaw: 0.95, hip_roll: 1.0, hip_pitch: 1.0, knee: 1.0}
+  extrapolate_velocity: {hip_yaw: false, hip_roll: true, hip_pitch: true, knee: true}
   friction_compensation: 0.0     # fraction of the seal friction (actuators above) added to the force set-point; 0: off (SIL: the tuned gains rely on the friction's damping)
   spool_limit: 1.0
