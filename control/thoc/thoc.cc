@@ -39,8 +39,7 @@ struct Thoc::Impl {
   qp::HierarchicalQp hqp;
   Eigen::MatrixXd Jc;               // 8 x nv contact Jacobians, left then right (eq. 8)
   Eigen::Matrix<double, 8, 1> Jdot_u_c;
-  Eigen::MatrixXd cone_C;           // cone rows for one foot on its 4 wrench entries, foot along W x
-  Eigen::Matrix<double, mpc::kConeRowsPerFoot, kWrenchDim> cone_C_foot;  // the same rows for a stance foot's yaw
+  Eigen::MatrixXd cone_C;           // cone rows for one foot on its 4 wrench entries (scratch, per stance foot)
   Eigen::VectorXd cone_l, cone_u;
   Eigen::VectorXd tau_max;
   Eigen::VectorXd tau_offset;       // J_ca' f_mpc - h_a (na), scratch
@@ -253,20 +252,11 @@ const ThocOutput& Thoc::update(const model::Data& data, const ThocInput& in) {
     if (!in.stance[f]) continue;
     const Eigen::Vector4d fm = in.f_mpc.segment<kWrenchDim>(kWrenchDim * f);
     const int col = nv + kWrenchDim * f;
-    // Eq. 14b-c hold in the foot's frame: the rows for a foot along W x, the tangential force
-    // rotated by the stance foot's yaw (a row c_F' f_F is (R_WF c_F)' f_W).
+    // Eq. 14b-c hold in the foot's frame: the rows at the stance foot's yaw.
     const Eigen::Matrix3d R_WF = model::frame_pose(I.model, data, I.contact_frame[f]).linear();
-    const double yaw_F = std::atan2(R_WF(1, 0), R_WF(0, 0));
-    const double cy = std::cos(yaw_F), sy = std::sin(yaw_F);
-    for (int k = 0; k < mpc::kConeRowsPerFoot; ++k) {
-      const double cx_F = I.cone_C(k, 1), cy_F = I.cone_C(k, 2);
-      I.cone_C_foot(k, 0) = I.cone_C(k, 0);
-      I.cone_C_foot(k, 1) = cy * cx_F - sy * cy_F;
-      I.cone_C_foot(k, 2) = sy * cx_F + cy * cy_F;
-      I.cone_C_foot(k, 3) = I.cone_C(k, 3);
-    }
-    c.C.block(r, col, mpc::kConeRowsPerFoot, kWrenchDim) = I.cone_C_foot;
-    I.cone_shift.noalias() = I.cone_C_foot * fm;
+    mpc::add_strip_foot_cone_rows(I.cone, std::atan2(R_WF(1, 0), R_WF(0, 0)), 0, 0, I.cone_C, I.cone_l, I.cone_u);
+    c.C.block(r, col, mpc::kConeRowsPerFoot, kWrenchDim) = I.cone_C;
+    I.cone_shift.noalias() = I.cone_C * fm;
     c.l_in.segment(r, mpc::kConeRowsPerFoot) = I.cone_l - I.cone_shift;
     c.u_in.segment(r, mpc::kConeRowsPerFoot) = I.cone_u - I.cone_shift;
     r += mpc::kConeRowsPerFoot;
