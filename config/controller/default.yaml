@@ -113,6 +113,8 @@ foot_placement:
   integral_reference_tau_s: 0
   # m/s, speed deficit along the command beyond which the Raibert term sees the bound and the integral pauses (not in the paper); 0: unbounded
   max_speed_deficit_mps: 0.5
+  # yaw term of eq. 17: true, the inverted pendulum's (z / g) v x w (not in the paper); false, eq. 17's 1/2 sqrt(z / g) v x w
+  centripetal_lip: true
 
 # Bezier swing trajectory, eq. 18.
 swing:

@@ -75,6 +75,7 @@ struct ControllerSettings {
     foot_placement.max_step_m = 0.2323068182244167;
     foot_placement.max_lateral_step_m = 0.20471219975611538;
     foot_placement.max_speed_deficit_mps = 0.5;  // not searched: docs/controller.md "Push recovery"
+    foot_placement.centripetal_lip = true;       // not searched: docs/controller.md "Turning"
     swing.touchdown_speed_mps = 0.5315719611674382;
     swing.step_height_m = 0.08;  // section 6: 0.15 m
     swing.replan_freeze_phase = 0.6106574045226286;

@@ -193,6 +193,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "s, lag of the reference velocity the integral term compares with (not in the paper); 0: the command itself"),
       field("foot_placement.max_speed_deficit_mps", fp.max_speed_deficit_mps, kNonNegative,
             "m/s, speed deficit along the command beyond which the Raibert term sees the bound and the integral pauses (not in the paper); 0: unbounded"),
+      field("foot_placement.centripetal_lip", fp.centripetal_lip,
+            "yaw term of eq. 17: true, the inverted pendulum's (z / g) v x w (not in the paper); false, eq. 17's 1/2 sqrt(z / g) v x w"),
 
       field("swing.step_height_m", sw.step_height_m, kNonNegative,
             "m, control-point height H (eq. 18; apex 0.75 H), section 6: 0.15"),

@@ -62,7 +62,7 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
 
   // Footholds (eq. 17) for the leg in swing, or the next to swing; stance feet at their contact point.
   const gait::GaitState& g = gait.state();
-  if (walking) v_error_integral_.update(s.foot_placement, b.v_WB_W, v_des, dt);
+  if (walking) v_error_integral_.update(s.foot_placement, b.v_WB_W, v_des, yaw_des_, dt);
   else v_error_integral_.reset();
   // Expected timing: swings end at expected_touchdown_phase (gait settings), and a stance, the
   // other leg's swing plus the double supports, is shorter by as much.

@@ -27,7 +27,8 @@ FootPlacement plan_foothold(const FootPlacementSettings& s, const FootPlacementI
     out.raibert_W = s.k_raibert_s * dv;
   else
     out.raibert_W = s.k_raibert_s * dv.dot(e_x) * e_x + s.k_raibert_lateral_s * dv.dot(e_y) * e_y;
-  out.yaw_W = 0.5 * std::sqrt(std::max(in.height_m, 0.0) / s.gravity_mps2) * v_b.cross(w_z);
+  const double z_over_g = std::max(in.height_m, 0.0) / s.gravity_mps2;
+  out.yaw_W = (s.centripetal_lip ? z_over_g : 0.5 * std::sqrt(z_over_g)) * v_b.cross(w_z);
   out.integral_W = Eigen::Vector3d(in.integral_offset_W.x(), in.integral_offset_W.y(), 0.0);
 
   // Clamp the horizontal offset from the hip projection to a reachable step.
@@ -59,22 +60,35 @@ double speed_deficit_mps(const Eigen::Vector3d& v_W, const Eigen::Vector3d& v_de
   return -(v_W.head<2>() - v_des).dot(v_des) / speed_des;
 }
 
+namespace {
+// Rotation of the plane by yaw (H -> W); its transpose maps W -> H.
+Eigen::Matrix2d planar_rotation(double yaw_rad) {
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  return (Eigen::Matrix2d() << c, -s, s, c).finished();
+}
+}  // namespace
+
 void VelocityErrorIntegral::update(const FootPlacementSettings& s, const Eigen::Vector3d& v_b_W,
-                                   const Eigen::Vector3d& v_des_W, double dt_s) {
+                                   const Eigen::Vector3d& v_des_W, double heading_rad, double dt_s) {
+  heading_rad_ = heading_rad;
+  const Eigen::Matrix2d R_HW = planar_rotation(heading_rad).transpose();
+  const Eigen::Vector2d v_b_H = R_HW * v_b_W.head<2>(), v_des_H = R_HW * v_des_W.head<2>();
   // Implicit Euler of v_ref' = (v_des - v_ref) / tau (tau = 0: v_ref = v_des).
   if (s.integral_reference_tau_s > 0.0)
-    v_ref_W_ += dt_s / (s.integral_reference_tau_s + dt_s) * (v_des_W.head<2>() - v_ref_W_);
+    v_ref_H_ += dt_s / (s.integral_reference_tau_s + dt_s) * (v_des_H - v_ref_H_);
   else
-    v_ref_W_ = v_des_W.head<2>();
-  const Eigen::Vector3d v_ref(v_ref_W_.x(), v_ref_W_.y(), 0.0);
-  if (s.max_speed_deficit_mps <= 0.0 || speed_deficit_mps(v_b_W, v_ref) <= s.max_speed_deficit_mps)
-    integral_m_ += (v_b_W.head<2>() - v_ref_W_) * dt_s;
-  const double offset = s.k_integral * integral_m_.norm();
-  if (offset > s.max_integral_offset_m) integral_m_ *= s.max_integral_offset_m / offset;
+    v_ref_H_ = v_des_H;
+  // The deficit is frame-free (a projection), so it is taken in H.
+  const Eigen::Vector3d v_b(v_b_H.x(), v_b_H.y(), 0.0), v_ref(v_ref_H_.x(), v_ref_H_.y(), 0.0);
+  if (s.max_speed_deficit_mps <= 0.0 || speed_deficit_mps(v_b, v_ref) <= s.max_speed_deficit_mps)
+    integral_H_m_ += (v_b_H - v_ref_H_) * dt_s;
+  const double offset = s.k_integral * integral_H_m_.norm();
+  if (offset > s.max_integral_offset_m) integral_H_m_ *= s.max_integral_offset_m / offset;
 }
 
 Eigen::Vector3d VelocityErrorIntegral::offset_W(const FootPlacementSettings& s) const {
-  return Eigen::Vector3d(s.k_integral * integral_m_.x(), s.k_integral * integral_m_.y(), 0.0);
+  const Eigen::Vector2d o = s.k_integral * (planar_rotation(heading_rad_) * integral_H_m_);
+  return Eigen::Vector3d(o.x(), o.y(), 0.0);
 }
 
 }  // namespace strider::gait

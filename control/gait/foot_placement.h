@@ -2,6 +2,7 @@
 // Swing-foot target (paper eq. 17), all vectors in world W (m, m/s):
 //   p_f_des = p_com + R_WB p_B_hip + t_stance/2 v_b + k (v_b - v_b_des)
 //             + 1/2 sqrt(z/g) v_b x w_z_des  [+ integral_offset_W]
+// (or (z/g) v_b x w_z_des for the yaw term, centripetal_lip)
 // with v_b, v_b_des the horizontal parts of the CoM velocity (z component dropped), w_z_des
 // = [0, 0, yaw rate]. The Raibert gain k may differ along and across the heading (an addition:
 // k_raibert_s along, k_raibert_lateral_s across; equal, it is eq. 17's single k). The horizontal offset from the hip's projection (terms 3-5) is clamped
@@ -55,6 +56,12 @@ struct FootPlacementSettings {
   /// forces, and |f_x| <= fore_aft_mu_scale mu f_z). A robot faster than commanded (a stop) is
   /// not bounded: bounding it slowed the commanded stop.
   double max_speed_deficit_mps = 0.0;
+  /// Centripetal (yaw) term (an addition): false, eq. 17's 1/2 sqrt(z/g) v_b x w_z_des as written;
+  /// true, the linear inverted pendulum's (z/g) v_b x w_z_des, the mid-stance offset of the foot
+  /// from the CoM that gives the turn's centripetal acceleration v w (eq. 17's term has units of
+  /// m/s, and at 0.75 m it steps 1.8 times as far: the robot turned its path faster than its
+  /// heading and drifted to the inside, docs/controller.md "Turning").
+  bool centripetal_lip = false;
 };
 
 /// How much slower than v_des_W the horizontal velocity v_W moves along v_des_W's direction (m/s;
@@ -62,22 +69,30 @@ struct FootPlacementSettings {
 double speed_deficit_mps(const Eigen::Vector3d& v_W, const Eigen::Vector3d& v_des_W);
 
 /// Integral of the horizontal velocity error for the integral term; update at the planner rate.
+/// The integral is kept in the heading frame H (yaw heading_rad, x forward, z up) and rotated
+/// into W when read: in W, the error of a turning robot (a speed deficit along its heading)
+/// would be integrated as a rotating vector, whose integral stays bounded and lags the heading
+/// by up to 90 degrees, and an integral stored while walking straight would push sideways once
+/// the robot had turned (docs/controller.md "Turning").
 class VelocityErrorIntegral {
  public:
-  /// Moves v_ref toward v_b_des (integral_reference_tau_s), adds (v_b - v_ref) dt (x-y) unless
-  /// the speed deficit against v_ref exceeds max_speed_deficit_mps (> 0), then clamps so
-  /// |k_i * integral| <= max_integral_offset_m. Real-time safe.
-  void update(const FootPlacementSettings& s, const Eigen::Vector3d& v_b_W, const Eigen::Vector3d& v_des_W, double dt_s);
+  /// Moves v_ref toward v_b_des (integral_reference_tau_s; both in H), adds (v_b - v_ref) dt
+  /// (x-y, in H) unless the speed deficit against v_ref exceeds max_speed_deficit_mps (> 0),
+  /// then clamps so |k_i * integral| <= max_integral_offset_m. heading_rad: yaw of H in W.
+  /// Real-time safe.
+  void update(const FootPlacementSettings& s, const Eigen::Vector3d& v_b_W, const Eigen::Vector3d& v_des_W,
+              double heading_rad, double dt_s);
   void reset() {
-    integral_m_.setZero();
-    v_ref_W_.setZero();
+    integral_H_m_.setZero();
+    v_ref_H_.setZero();
   }
-  /// k_i * integral, m, W (z = 0).
+  /// k_i * integral, m, rotated into W by the heading of the last update (z = 0).
   Eigen::Vector3d offset_W(const FootPlacementSettings& s) const;
 
  private:
-  Eigen::Vector2d integral_m_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d v_ref_W_ = Eigen::Vector2d::Zero();  ///< reference velocity (x-y), m/s
+  Eigen::Vector2d integral_H_m_ = Eigen::Vector2d::Zero();  ///< integral of v_b - v_ref in H, m
+  Eigen::Vector2d v_ref_H_ = Eigen::Vector2d::Zero();       ///< reference velocity in H (x-y), m/s
+  double heading_rad_ = 0.0;                                ///< heading of the last update
 };
 
 /// Inputs of eq. 17 for one leg.
@@ -101,7 +116,7 @@ struct FootPlacement {
   Eigen::Vector3d hip_W = Eigen::Vector3d::Zero();       ///< p_com + v_b t_to_touchdown + R_WB p_B_hip
   Eigen::Vector3d neutral_W = Eigen::Vector3d::Zero();   ///< t_stance/2 v_b
   Eigen::Vector3d raibert_W = Eigen::Vector3d::Zero();   ///< k (v_b - v_b_des), k per heading axis
-  Eigen::Vector3d yaw_W = Eigen::Vector3d::Zero();       ///< 1/2 sqrt(z/g) v_b x w_z_des
+  Eigen::Vector3d yaw_W = Eigen::Vector3d::Zero();       ///< 1/2 sqrt(z/g) v_b x w_z_des, or (z/g) v_b x w_z_des
   Eigen::Vector3d integral_W = Eigen::Vector3d::Zero();  ///< integral term (input, z dropped)
   Eigen::Vector3d p_WF_des = Eigen::Vector3d::Zero();    ///< foothold target
   bool clamped = false;                                  ///< offset limited to the step ellipse

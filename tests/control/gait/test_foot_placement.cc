@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <numbers>
 
 #include "control/gait/foot_placement.h"
 
@@ -113,6 +114,13 @@ TEST(FootPlacement, YawRateGivesTheCompensationTerm) {
   // v x w_z = (v_y w, -v_x w, 0) = (0, -0.5, 0), scaled by 1/2 sqrt(z/g).
   const double c = 0.5 * std::sqrt(0.8 / 9.81);
   EXPECT_LT((fp.yaw_W - Eigen::Vector3d(0.0, -0.5 * c, 0.0)).norm(), 1e-15);
+  // centripetal_lip: the pendulum over a foot d outside the CoM accelerates it inward at g d / z;
+  // the term steps d = (z / g) v w out, so that is the turn's centripetal acceleration v w.
+  s.centripetal_lip = true;
+  const FootPlacement lip = plan_foothold(s, in);
+  EXPECT_LT((lip.yaw_W - Eigen::Vector3d(0.0, -0.5 * 0.8 / 9.81, 0.0)).norm(), 1e-15);
+  EXPECT_NEAR(9.81 / 0.8 * -lip.yaw_W.y(), 1.0 * 0.5, 1e-12);
+  EXPECT_LT((lip.p_WF_des - fp.p_WF_des - (lip.yaw_W - fp.yaw_W)).norm(), 1e-15);
 }
 
 TEST(FootPlacement, HugeDisturbanceIsClampedToAReachableStep) {
@@ -149,7 +157,7 @@ TEST(FootPlacement, IntegralTermAccumulatesTheVelocityErrorAndIsClamped) {
   s.max_integral_offset_m = 0.05;
   VelocityErrorIntegral integ;
   const Eigen::Vector3d v_b(0.6, 0.1, 0.3), v_des(1.0, 0.1, 0.0);  // z ignored
-  for (int k = 0; k < 10; ++k) integ.update(s, v_b, v_des, 0.01);
+  for (int k = 0; k < 10; ++k) integ.update(s, v_b, v_des, 0.0, 0.01);
   // 10 x 0.01 s x (-0.4 m/s) = -0.04 m; times k_i = -0.02 m, under the clamp.
   EXPECT_LT((integ.offset_W(s) - Eigen::Vector3d(-0.02, 0.0, 0.0)).norm(), 1e-12);
   FootPlacementInput in = base_input();
@@ -161,7 +169,7 @@ TEST(FootPlacement, IntegralTermAccumulatesTheVelocityErrorAndIsClamped) {
   const FootPlacement without = plan_foothold(s, in);
   EXPECT_LT((with.p_WF_des - without.p_WF_des - Eigen::Vector3d(-0.02, 0.0, 0.0)).norm(), 1e-12);
   // Anti wind-up: a long error saturates at max_integral_offset_m, and reset() clears it.
-  for (int k = 0; k < 10000; ++k) integ.update(s, v_b, v_des, 0.01);
+  for (int k = 0; k < 10000; ++k) integ.update(s, v_b, v_des, 0.0, 0.01);
   EXPECT_NEAR(integ.offset_W(s).norm(), 0.05, 1e-12);
   integ.reset();
   EXPECT_EQ(integ.offset_W(s).norm(), 0.0);
@@ -183,8 +191,8 @@ TEST(FootPlacement, IntegralAgainstALaggedReferenceIgnoresTheLagOfACommandStep) 
   for (int k = 0; k < 500; ++k) {
     v += dt / (s.integral_reference_tau_s + dt) * (v_des.head<2>() - v);
     const Eigen::Vector3d v_b(v.x(), v.y(), 0.0);
-    lagged.update(s, v_b, v_des, dt);
-    plain.update(s0, v_b, v_des, dt);
+    lagged.update(s, v_b, v_des, 0.0, dt);
+    plain.update(s0, v_b, v_des, 0.0, dt);
   }
   EXPECT_LT(lagged.offset_W(s).norm(), 1e-12);
   // Without the lag the whole transient is integrated: -0.5 m/s x tau = -0.25 m s, times k_i (1/s).
@@ -193,7 +201,7 @@ TEST(FootPlacement, IntegralAgainstALaggedReferenceIgnoresTheLagOfACommandStep) 
   // of it adds 0.1 m, as without the lag.
   const Eigen::Vector3d biased = v_des + Eigen::Vector3d(0.0, 0.1, 0.0);
   const Eigen::Vector3d before = lagged.offset_W(s);
-  for (int k = 0; k < 100; ++k) lagged.update(s, biased, v_des, dt);
+  for (int k = 0; k < 100; ++k) lagged.update(s, biased, v_des, 0.0, dt);
   EXPECT_NEAR((lagged.offset_W(s) - before).y(), 0.1, 1e-4);
 }
 
@@ -236,17 +244,44 @@ TEST(FootPlacement, IntegralPausesWhileTheDeficitExceedsTheBound) {
   s.max_speed_deficit_mps = 0.5;
   VelocityErrorIntegral integ;
   const Eigen::Vector3d v_des(1.0, 0.0, 0.0);
-  for (int k = 0; k < 100; ++k) integ.update(s, {0.2, 0.0, 0.0}, v_des, 0.01);  // 0.8 m/s short
+  for (int k = 0; k < 100; ++k) integ.update(s, {0.2, 0.0, 0.0}, v_des, 0.0, 0.01);  // 0.8 m/s short
   EXPECT_EQ(integ.offset_W(s).norm(), 0.0);
-  for (int k = 0; k < 100; ++k) integ.update(s, {0.6, 0.0, 0.0}, v_des, 0.01);  // 0.4 m/s short
+  for (int k = 0; k < 100; ++k) integ.update(s, {0.6, 0.0, 0.0}, v_des, 0.0, 0.01);  // 0.4 m/s short
   EXPECT_NEAR(integ.offset_W(s).x(), -0.4, 1e-12);
-  for (int k = 0; k < 100; ++k) integ.update(s, {1.8, 0.0, 0.0}, v_des, 0.01);  // 0.8 m/s fast
+  for (int k = 0; k < 100; ++k) integ.update(s, {1.8, 0.0, 0.0}, v_des, 0.0, 0.01);  // 0.8 m/s fast
   EXPECT_NEAR(integ.offset_W(s).x(), -0.4 + 0.8, 1e-12);
   FootPlacementSettings unbounded = s;
   unbounded.max_speed_deficit_mps = 0.0;
   VelocityErrorIntegral plain;
-  for (int k = 0; k < 100; ++k) plain.update(unbounded, {0.2, 0.0, 0.0}, v_des, 0.01);
+  for (int k = 0; k < 100; ++k) plain.update(unbounded, {0.2, 0.0, 0.0}, v_des, 0.0, 0.01);
   EXPECT_NEAR(plain.offset_W(unbounded).x(), -0.8, 1e-12);
+}
+
+// Turning: the integral is kept in the heading frame. A robot 0.3 m/s short of its command along
+// a heading that turns at 0.8 rad/s integrates 0.3 m/s x 2 s = 0.6 m s along its present heading
+// (in W the rotating error's integral would stay under 0.3 / 0.8 m s and lag by up to 90 deg), and
+// an integral gathered walking straight turns with the robot instead of pushing it sideways.
+TEST(FootPlacement, IntegralIsKeptInTheHeadingFrameWhileTurning) {
+  FootPlacementSettings s;
+  s.k_integral = 1.0;
+  s.max_integral_offset_m = 10.0;
+  const double dt = 0.01, w = 0.8;
+  VelocityErrorIntegral integ;
+  double yaw = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::Vector3d e_x(std::cos(yaw), std::sin(yaw), 0.0);
+    integ.update(s, 1.2 * e_x, 1.5 * e_x, yaw, dt);
+    yaw += w * dt;
+  }
+  const double last = yaw - w * dt;
+  const Eigen::Vector3d e_x(std::cos(last), std::sin(last), 0.0);
+  EXPECT_LT((integ.offset_W(s) - (-0.6) * e_x).norm(), 1e-9);
+  // Stored walking straight along W x, read after a quarter turn with no new error: along W y.
+  VelocityErrorIntegral straight;
+  const Eigen::Vector3d v_des(1.0, 0.0, 0.0);
+  for (int k = 0; k < 100; ++k) straight.update(s, {0.9, 0.0, 0.0}, v_des, 0.0, dt);
+  straight.update(s, {0.0, 1.0, 0.0}, {0.0, 1.0, 0.0}, 0.5 * std::numbers::pi, dt);
+  EXPECT_LT((straight.offset_W(s) - Eigen::Vector3d(0.0, -0.1, 0.0)).norm(), 1e-12);
 }
 
 }  // namespace

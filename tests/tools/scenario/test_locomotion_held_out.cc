@@ -5,6 +5,7 @@
 // paper"), with its margin; a regression of the controller or of the plant variations fails it.
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -134,8 +135,10 @@ TEST(HeldOut, WalksSidewaysAtHalfAMetrePerSecondAndReadsItsSpeed) {
 
 // Turning at 0.8 rad/s while walking at 1.5 m/s (the yaw-rate command a quintic 0 -> 0.8 over
 // 6-7 s). Before session 10 every seed fell 0.6-1.2 s into the full rate (the strip-foot cone
-// in W, the hip yaw's flow compensation oscillating on a light load: docs/results.md). Measured
-// on seed 101: 0.804 rad/s over 9-12 s, no fall; the speed stays low (1.24 m/s), not asserted.
+// in W, the hip yaw's flow compensation oscillating on a light load: docs/results.md); in
+// session 10 it walked at 1.22-1.24 m/s along its heading, drifting 0.18 m/s to the inside (the
+// velocity-error integral in W, eq. 17's centripetal term: docs/controller.md "Turning").
+// Measured on seed 101 (session 11): 0.80 rad/s, 1.508 m/s along the heading, no fall.
 TEST(HeldOut, TurnsAtPointEightRadiansPerSecondWalkingAtOnePointFiveMetresPerSecond) {
   const SilResult r = walk_run(
       "  - {t: 0.0, vx: 0.0}\n  - {t: 4.0, vx: 1.5, shape: quintic}\n  - {t: 6.0, vx: 1.5}\n"
@@ -143,6 +146,8 @@ TEST(HeldOut, TurnsAtPointEightRadiansPerSecondWalkingAtOnePointFiveMetresPerSec
       12.0);
   ASSERT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
   double yaw_9 = 0.0, yaw = 0.0, t_9 = 0.0, t = 0.0, prev = 0.0;
+  double forward = 0.0, lateral = 0.0;  // truth base velocity in the heading frame, summed
+  int n = 0;
   bool started = false;
   for (const LogRow& row : r.log) {
     if (row.truth.t_s < 9.0) continue;
@@ -155,9 +160,15 @@ TEST(HeldOut, TurnsAtPointEightRadiansPerSecondWalkingAtOnePointFiveMetresPerSec
     yaw += std::remainder(y - prev, 2.0 * std::numbers::pi);  // unwrapped
     prev = y;
     t = row.truth.t_s;
+    const Eigen::Vector3d& v = row.truth.v_WB_W;
+    forward += std::cos(y) * v.x() + std::sin(y) * v.y();
+    lateral += -std::sin(y) * v.x() + std::cos(y) * v.y();
+    ++n;
   }
   ASSERT_GT(t - t_9, 2.5);
   EXPECT_NEAR((yaw - yaw_9) / (t - t_9), 0.8, 0.05) << "true yaw rate over 9-12 s";
+  EXPECT_NEAR(forward / n, 1.5, 0.05) << "true speed along the heading over 9-12 s";
+  EXPECT_NEAR(lateral / n, 0.0, 0.05) << "true speed across the heading over 9-12 s";
 }
 
 TEST(HeldOut, FollowsAForwardCommandStepOfHalfAMetrePerSecond) {
