@@ -2,6 +2,7 @@
 // cascade controller in one process; judged on the plant's ground truth.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -124,15 +125,20 @@ TEST(ClosedLoop, LogCarriesThePlantsActuatorTorque) {
     EXPECT_GT(std::sqrt(stt / n), 1.0) << "joint " << j;  // 6-69 Nm rms measured
     EXPECT_GT(corr, 0.9) << "joint " << j;  // 0.952 (hip yaw) - 0.972 (knee) measured, seed 1
     std::printf("joint %d: rms truth %.2f Nm, correlation with the pressure torque %.4f\n", j, std::sqrt(stt / n), corr);
-    // Truth joint angle (qt_*): its central difference is the truth joint velocity (qd_*).
-    double err2 = 0.0, qd2 = 0.0;
-    for (std::size_t i = 1; i + 1 < r.log.size(); ++i) {
-      const double dq = (r.log[i + 1].q_true_rad[j] - r.log[i - 1].q_true_rad[j]) /
-                        (r.log[i + 1].truth.t_s - r.log[i - 1].truth.t_s);
-      err2 += (dq - r.log[i].qd_true_rad_s[j]) * (dq - r.log[i].qd_true_rad_s[j]);
-      qd2 += r.log[i].qd_true_rad_s[j] * r.log[i].qd_true_rad_s[j];
+    // Truth joint angle (qt_*): it is the time integral of the truth joint velocity (qd_*),
+    // trapezoidal over the 1 kHz rows. Measured, seed 1: at most 0.004 rad of drift over the run
+    // against angle spans of 0.055-0.25 rad (a central difference instead compares the velocity's
+    // few-hundred-Hz content, a ratio that grows as a joint moves less).
+    double integral = 0.0, drift = 0.0, q_min = r.log[0].q_true_rad[j], q_max = q_min;
+    for (std::size_t i = 1; i < r.log.size(); ++i) {
+      integral += 0.5 * (r.log[i].qd_true_rad_s[j] + r.log[i - 1].qd_true_rad_s[j]) *
+                  (r.log[i].truth.t_s - r.log[i - 1].truth.t_s);
+      drift = std::max(drift, std::abs(r.log[i].q_true_rad[j] - r.log[0].q_true_rad[j] - integral));
+      q_min = std::min(q_min, r.log[i].q_true_rad[j]);
+      q_max = std::max(q_max, r.log[i].q_true_rad[j]);
     }
-    EXPECT_LT(std::sqrt(err2 / qd2), 0.1) << "joint " << j << ": qt_ is not the integral of qd_";
+    EXPECT_GT(q_max - q_min, 0.04) << "joint " << j << ": the truth angle hardly moves";
+    EXPECT_LT(drift, 0.01) << "joint " << j << ": qt_ is not the integral of qd_";
   }
 }
 
