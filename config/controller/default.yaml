@@ -115,6 +115,10 @@ foot_placement:
   max_speed_deficit_mps: 0.5
   # yaw term of eq. 17: true, the inverted pendulum's (z / g) v x w (not in the paper); false, eq. 17's 1/2 sqrt(z / g) v x w
   centripetal_lip: true
+  # m, nominal foothold inside the hip's projection across the heading (not in the paper; the step ellipse stays on the hip); 0: eq. 17's hip
+  hip_inset_m: 0.05
+  # m/s, commanded speed from which the whole hip_inset_m applies, scaled by the speed below it; 0: at every speed
+  hip_inset_full_speed_mps: 2.5
 
 # Bezier swing trajectory, eq. 18.
 swing:

@@ -76,6 +76,8 @@ struct ControllerSettings {
     foot_placement.max_lateral_step_m = 0.20471219975611538;
     foot_placement.max_speed_deficit_mps = 0.5;  // not searched: docs/controller.md "Push recovery"
     foot_placement.centripetal_lip = true;       // not searched: docs/controller.md "Turning"
+    foot_placement.hip_inset_m = 0.05;             // chosen on training seeds 1-5: docs/controller.md "Step width"
+    foot_placement.hip_inset_full_speed_mps = 2.5;
     swing.touchdown_speed_mps = 0.5315719611674382;
     swing.step_height_m = 0.08;  // section 6: 0.15 m
     swing.replan_freeze_phase = 0.6106574045226286;

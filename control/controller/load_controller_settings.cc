@@ -195,6 +195,10 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "m/s, speed deficit along the command beyond which the Raibert term sees the bound and the integral pauses (not in the paper); 0: unbounded"),
       field("foot_placement.centripetal_lip", fp.centripetal_lip,
             "yaw term of eq. 17: true, the inverted pendulum's (z / g) v x w (not in the paper); false, eq. 17's 1/2 sqrt(z / g) v x w"),
+      field("foot_placement.hip_inset_m", fp.hip_inset_m, kNonNegative,
+            "m, nominal foothold inside the hip's projection across the heading (not in the paper; the step ellipse stays on the hip); 0: eq. 17's hip"),
+      field("foot_placement.hip_inset_full_speed_mps", fp.hip_inset_full_speed_mps, kNonNegative,
+            "m/s, commanded speed from which the whole hip_inset_m applies, scaled by the speed below it; 0: at every speed"),
 
       field("swing.step_height_m", sw.step_height_m, kNonNegative,
             "m, control-point height H (eq. 18; apex 0.75 H), section 6: 0.15"),

@@ -91,6 +91,7 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
       fp.v_des_W = v_des;
       fp.w_z_des_radps = wz;
       fp.heading_rad = yaw_des_;
+      fp.side = f == 0 ? 1.0 : -1.0;  // the left hip is at +y of the heading frame
       fp.height_m = b.p_WB.z() - (p_plane.z() - s.sole_height_m);
       fp.t_stance_s = t_stance;
       fp.stance_plane_z_m = p_plane.z() - s.sole_height_m;
@@ -105,7 +106,7 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
       // least min_step_width_m to its own side of the stance foot.
       const Eigen::Vector3d d = plan_.foothold_W[f] - p_other;
       const double lateral = -sn * d.x() + c * d.y();      // heading-frame y of the step
-      const double side = f == 0 ? 1.0 : -1.0;             // left foot steps to +y
+      const double side = fp.side;                         // left foot steps to +y
       if (side * lateral < s.min_step_width_m) {
         const double shift = side * s.min_step_width_m - lateral;
         plan_.foothold_W[f] += shift * Eigen::Vector3d(-sn, c, 0.0);

@@ -30,9 +30,12 @@ FootPlacement plan_foothold(const FootPlacementSettings& s, const FootPlacementI
   const double z_over_g = std::max(in.height_m, 0.0) / s.gravity_mps2;
   out.yaw_W = (s.centripetal_lip ? z_over_g : 0.5 * std::sqrt(z_over_g)) * v_b.cross(w_z);
   out.integral_W = Eigen::Vector3d(in.integral_offset_W.x(), in.integral_offset_W.y(), 0.0);
+  const double inset_fraction =
+      s.hip_inset_full_speed_mps > 0.0 ? std::min(v_des.norm() / s.hip_inset_full_speed_mps, 1.0) : 1.0;
+  out.inset_W = -in.side * inset_fraction * s.hip_inset_m * e_y;
 
   // Clamp the horizontal offset from the hip projection to a reachable step.
-  Eigen::Vector2d offset = (out.neutral_W + out.raibert_W + out.yaw_W + out.integral_W).head<2>();
+  Eigen::Vector2d offset = (out.neutral_W + out.raibert_W + out.yaw_W + out.integral_W + out.inset_W).head<2>();
   if (s.max_lateral_step_m == s.max_step_m) {
     const double len = offset.norm();
     if (len > s.max_step_m) {

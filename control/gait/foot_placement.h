@@ -62,6 +62,18 @@ struct FootPlacementSettings {
   /// m/s, and at 0.75 m it steps 1.8 times as far: the robot turned its path faster than its
   /// heading and drifted to the inside, docs/controller.md "Turning").
   bool centripetal_lip = false;
+  /// Nominal foothold inset toward the midline (m, >= 0; an addition): the step is planned
+  /// this far inside the hip's projection across the heading, the step ellipse stays centred
+  /// on the hip (reachability). 0: eq. 17's hip projection. Why (docs/controller.md "Step
+  /// width"): the lateral sway force of a stance foot a distance w out from the CoM is about
+  /// m g w / z, and the strip foot's yaw-moment cone (eq. 14c) is what that force leaves of
+  /// mu f_z: with the feet under the hips (+-0.1 m) the swing leg's yaw momentum swung the
+  /// base +-0.15 rad at 2.5 m/s.
+  double hip_inset_m = 0.0;
+  /// Commanded speed (m/s, >= 0) from which the whole hip_inset_m applies; below it the inset
+  /// scales with |v_b_des| / this (the swing legs' yaw momentum grows with the speed, a lateral
+  /// push is caught with a wide stance). 0: hip_inset_m at every speed.
+  double hip_inset_full_speed_mps = 0.0;
 };
 
 /// How much slower than v_des_W the horizontal velocity v_W moves along v_des_W's direction (m/s;
@@ -104,6 +116,7 @@ struct FootPlacementInput {
   Eigen::Vector3d v_des_W = Eigen::Vector3d::Zero();    ///< desired CoM velocity (z ignored)
   double w_z_des_radps = 0.0;                           ///< desired yaw rate
   double heading_rad = 0.0;                             ///< yaw of the heading frame (Raibert gains' axes)
+  double side = 0.0;  ///< +1 a left foot (hip at +y of H), -1 a right foot: the sign of hip_inset_m's term; 0: none
   double height_m = 0.75;                               ///< z of eq. 17 (CoM height over the ground)
   double t_stance_s = 0.25;                             ///< stance duration
   double stance_plane_z_m = 0.0;                        ///< ground height under the stance foot
@@ -118,6 +131,7 @@ struct FootPlacement {
   Eigen::Vector3d raibert_W = Eigen::Vector3d::Zero();   ///< k (v_b - v_b_des), k per heading axis
   Eigen::Vector3d yaw_W = Eigen::Vector3d::Zero();       ///< 1/2 sqrt(z/g) v_b x w_z_des, or (z/g) v_b x w_z_des
   Eigen::Vector3d integral_W = Eigen::Vector3d::Zero();  ///< integral term (input, z dropped)
+  Eigen::Vector3d inset_W = Eigen::Vector3d::Zero();     ///< -side hip_inset_m e_y (heading frame y)
   Eigen::Vector3d p_WF_des = Eigen::Vector3d::Zero();    ///< foothold target
   bool clamped = false;                                  ///< offset limited to the step ellipse
 };

@@ -284,5 +284,47 @@ TEST(FootPlacement, IntegralIsKeptInTheHeadingFrameWhileTurning) {
   EXPECT_LT((straight.offset_W(s) - Eigen::Vector3d(0.0, -0.1, 0.0)).norm(), 1e-12);
 }
 
+// The hip inset: the nominal step moves toward the midline across the heading (a left foot to
+// -y of H, a right one to +y), in full from hip_inset_full_speed_mps and in proportion below;
+// the step ellipse stays centred on the hip, so the reach outward shrinks by nothing and inward
+// by the inset.
+TEST(FootPlacement, HipInsetMovesTheStepTowardTheMidlineWithTheSpeed) {
+  FootPlacementSettings s;
+  s.hip_inset_m = 0.05;
+  s.hip_inset_full_speed_mps = 2.5;
+  s.max_step_m = 0.4;
+  s.max_lateral_step_m = 0.2;
+  FootPlacementInput in = base_input();
+  in.heading_rad = 0.3;
+  const Eigen::Vector3d e_y(-std::sin(0.3), std::cos(0.3), 0.0);
+  in.side = 1.0;  // left
+  in.v_WB_W = in.v_des_W = 1.0 * Eigen::Vector3d(std::cos(0.3), std::sin(0.3), 0.0);
+  EXPECT_LT((plan_foothold(s, in).inset_W - (-0.02) * e_y).norm(), 1e-15);  // 1 / 2.5 of it
+  in.v_WB_W = in.v_des_W = 3.0 * Eigen::Vector3d(std::cos(0.3), std::sin(0.3), 0.0);
+  const FootPlacement left = plan_foothold(s, in);
+  EXPECT_LT((left.inset_W - (-0.05) * e_y).norm(), 1e-15);  // in full above 2.5 m/s
+  FootPlacement no_inset;
+  {
+    FootPlacementSettings s0 = s;
+    s0.hip_inset_m = 0.0;
+    no_inset = plan_foothold(s0, in);
+  }
+  EXPECT_LT((left.p_WF_des - no_inset.p_WF_des - left.inset_W).norm(), 1e-12);
+  in.side = -1.0;  // right: toward +y of H
+  EXPECT_LT((plan_foothold(s, in).inset_W - 0.05 * e_y).norm(), 1e-15);
+  s.hip_inset_full_speed_mps = 0.0;  // at every speed
+  in.v_WB_W = in.v_des_W = Eigen::Vector3d::Zero();
+  EXPECT_LT((plan_foothold(s, in).inset_W - 0.05 * e_y).norm(), 1e-15);
+  // The clamp is about the hip: a large outward Raibert step of a left foot still reaches
+  // max_lateral_step_m from the hip projection, not from the inset point.
+  in.side = 1.0;
+  in.v_WB_W = Eigen::Vector3d(0.0, 0.0, 0.0);
+  in.v_des_W = -10.0 * e_y;  // far slower than commanded toward -y: steps toward +y
+  s.hip_inset_full_speed_mps = 0.0;
+  const FootPlacement out = plan_foothold(s, in);
+  EXPECT_TRUE(out.clamped);
+  EXPECT_NEAR((out.p_WF_des - out.hip_W).head<2>().dot(e_y.head<2>()), 0.2, 1e-9);
+}
+
 }  // namespace
 }  // namespace strider::gait
