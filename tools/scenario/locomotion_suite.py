@@ -19,7 +19,8 @@ lateral 0.3 / 0.5 m/s, backward 0.5 m/s, command steps, gait quality at 2.5 m/s)
 Writes DIR/agility.json and DIR/agility.md.
 
 robustness: the plant variations of docs/plant.md one at a time against case A, case B,
-the stop from 2 m/s, the lateral 0.3 m/s walk and a 45 N s 0.5 s push in 8 directions.
+the stop from 2 m/s, the lateral 0.3 m/s walk, the 0.8 rad/s turn at 1.5 m/s and a 45 N s 0.5 s
+push in 8 directions.
 Writes DIR/robustness.json and DIR/robustness.md.
 
 Seeds: the defaults were tuned on sensor seeds 1-5 (docs/controller.md); 101 and up are
@@ -402,27 +403,31 @@ def robustness(args, runner):
             agil = {what: (tag, text, ev) for tag, what, text, ev in agility_runs(seed, plant)}
             stop = agil["2 m/s, stop to 0 over 1.5 s"]
             lat = agil["lateral 0.3 m/s"]
+            turn = agil["1.5 m/s, then 0.8 rad/s turn for 4 s"]
             jobs = [(f"rob_{slug}_caseA_s{seed}", with_plant(case_a, plant, seed)),
                     (f"rob_{slug}_caseB_s{seed}", with_plant(case_b, plant, seed)),
-                    (f"rob_{slug}_stop_s{seed}", stop[1]), (f"rob_{slug}_lat_s{seed}", lat[1])]
+                    (f"rob_{slug}_stop_s{seed}", stop[1]), (f"rob_{slug}_lat_s{seed}", lat[1]),
+                    (f"rob_{slug}_turn_s{seed}", turn[1])]
             jobs += [(push_tag(1.0, d, 45.0, 0.5, 0.0, seed, f"rob_{slug}"), push_text(1.0, d, 45.0, 0.5, 0.0, seed, plant))
                      for d in range(0, 360, 45)]
             done = runner.map(jobs)
             a, b = done[0][0], done[1][0]
             st = stop[2](done[2][0], read_log(done[2][1]))
             la = lat[2](done[3][0], read_log(done[3][1]))
-            pushes = [survived(r) for r, _ in done[4:]]
+            tu = turn[2](done[4][0], read_log(done[4][1]))
+            pushes = [survived(r) for r, _ in done[5:]]
             rows.setdefault(name, {})[seed] = {
                 "case_a": {"fell": a["fell"], "fall_time_s": a["fall_time_s"], "vx_last2s": a["vx_mean_last2s_mps"],
                            "height_mean": a["height_mean_m"], "roll_max": a["roll_abs_max_rad"]},
                 "case_b": {"fell": b["fell"], "survived": [d["survived"] for d in b["disturbances"]],
                            "recovery_s": [d["recovery_s"] for d in b["disturbances"]]},
-                "stop_2mps": st, "lateral_0p3": la, "push45_8dir_survived": pushes}
+                "stop_2mps": st, "lateral_0p3": la, "turn_1p5": tu, "push45_8dir_survived": pushes}
             print(name, seed, json.dumps(rows[name][seed]), flush=True)
     with open(os.path.join(args.out, "robustness.json"), "w") as f:
         json.dump(rows, f, indent=1)
     table = ("| plant | seed | case A | case B pushes (recovery s) | stop from 2 m/s: speed 2 s / 4.5 s after | "
-             "lateral 0.3 m/s: mean 10-12 s | 45 N s pushes at 1 m/s survived (of 8) |\n|---|---|---|---|---|---|---|\n")
+             "lateral 0.3 m/s: mean 10-12 s | 0.8 rad/s turn at 1.5 m/s: speed along the heading 10-12 s | "
+             "45 N s pushes at 1 m/s survived (of 8) |\n|---|---|---|---|---|---|---|---|\n")
     for name, per_seed in rows.items():
         for seed, r in per_seed.items():
             a = r["case_a"]
@@ -434,7 +439,9 @@ def robustness(args, runner):
             stt = "fell" if st["fell"] else f"{st['speed_2s_after_mps']:.3f} / {st['speed_4.5s_after_mps']:.3f} m/s"
             la = r["lateral_0p3"]
             lat = "fell" if la["fell"] else f"{la['mean_mps']:.3f} m/s"
-            table += f"| {name} | {seed} | {ca} | {cb} | {stt} | {lat} | {sum(r['push45_8dir_survived'])} |\n"
+            tu = r["turn_1p5"]
+            turn = f"fell at {tu['fall_time_s']:.2f} s" if tu["fell"] else f"{tu['mean_mps']:.3f} m/s"
+            table += f"| {name} | {seed} | {ca} | {cb} | {stt} | {lat} | {turn} | {sum(r['push45_8dir_survived'])} |\n"
     with open(os.path.join(args.out, "robustness.md"), "w") as f:
         f.write(table)
     print(table)
