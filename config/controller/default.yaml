@@ -62,7 +62,7 @@ mpc:
   # N, normal force lower bound (eq. 14a)
   fz_min_N: 0
   # N, normal force upper bound (eq. 14a), section 6: 600
-  fz_max_N: 1148.8913493674636
+  fz_max_N: 1320
   # m, ankle projection to the toe contact (eq. 14c)
   l_toe_m: 0.12
   # m, ankle projection to the heel contact (eq. 14c)
@@ -172,7 +172,7 @@ thoc:
   # N, normal force lower bound on f_mpc + delta_f (eq. 31d)
   fz_min_N: 0
   # N, normal force upper bound on f_mpc + delta_f (eq. 31d)
-  fz_max_N: 1148.8913493674636
+  fz_max_N: 1320
   # m, ankle to toe contact (eq. 31d yaw-moment limit)
   l_toe_m: 0.12
   # m, ankle to heel contact (eq. 31d yaw-moment limit)

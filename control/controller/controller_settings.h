@@ -62,7 +62,11 @@ struct ControllerSettings {
     // f_z max above section 6's 600 N: in single support the 150 N downward push alone needs 590 N.
     mpc.mu = thoc.mu = 0.44921488432290074;
     mpc.fore_aft_mu_scale = thoc.fore_aft_mu_scale = 0.6321234536809845;  // |f_x| <= scale mu f_z (more lateral than fore-aft friction)
-    mpc.fz_max_N = thoc.fz_max_N = 1148.8913493674636;  // section 6: 600 N (the -z push needs more)
+    // Section 6: 600 N (the -z push needs more). Not searched (session 11; it was, to 1149 N): the
+    // knee's 300 N m effort limit holds a vertical foot force at the nominal stance (base 0.75 m,
+    // the ankle 0.61 m under the hip pitch axis, thigh = shank = 0.38 m: the knee 0.227 m out) to
+    // 300 / 0.227 = 1324 N (docs/controller.md "Normal-force bound").
+    mpc.fz_max_N = thoc.fz_max_N = 1320.0;
     gait.swing_duration_s = gait.stance_duration_s = 0.2136853437155385;  // section 6: at most 0.25 s
     gait.contact_on_N = 137.2023030679331;
     gait.contact_off_N = 68.60115153396654;

@@ -100,6 +100,18 @@ TEST(HeldOut, FortyFiveNewtonSecondPushesFromEverySideAtOneMetrePerSecond) {
     }
 }
 
+// The issue's -z push for 0.1 s, 112 N s (1120 N on top of the 441 N weight, mostly on one stance
+// leg), at 1 m/s from 5.0 s. Survived on seed 101 with the normal-force bound from the knee's
+// effort (fz_max_N 1320 N; 125 N s falls); with the searched 1149 N it fell at 5.47 s
+// (docs/controller.md "Normal-force bound"). At later push phases it still falls.
+TEST(HeldOut, DownwardPushOf112NewtonSecondsOverATenthOfASecondAtOneMetrePerSecond) {
+  const SilResult r = walk_run("  - {t: 0.0, vx: 0.0}\n  - {t: 2.5, vx: 1.0, shape: quintic}\n  - {t: 9.0, vx: 1.0}\n",
+                               9.0, "  - {t0: 5.0, t1: 5.1, force_N: [0, 0, -1120]}\n");
+  ASSERT_EQ(r.metrics.disturbances.size(), 1u);
+  EXPECT_TRUE(r.metrics.disturbances[0].survived);
+  EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+}
+
 // Backward walking at 0.5 m/s (quintic ramp over 2.5 s), the mean over the last 2 s (10-12 s)
 // within 0.05 m/s of the command: measured -0.484 / -0.483 / -0.482 m/s on seeds 101-103.
 TEST(HeldOut, WalksBackwardAtHalfAMetrePerSecond) {
