@@ -1,8 +1,8 @@
 #pragma once
 // Swing-foot target (paper eq. 17), all vectors in world W (m, m/s):
 //   p_f_des = p_com + R_WB p_B_hip + t_stance/2 v_b + k (v_b - v_b_des)
-//             + 1/2 sqrt(z/g) v_b x w_z_des  [+ integral_offset_W]
-// (or (z/g) v_b x w_z_des for the yaw term, centripetal_lip)
+//             + 1/2 sqrt(z/g) v_b x w_z_des  [+ integral_offset_W] [+ inset toward the midline]
+// (or (z/g) v_b x w_z_des for the yaw term, centripetal_lip; the inset: hip_inset_m)
 // with v_b, v_b_des the horizontal parts of the CoM velocity (z component dropped), w_z_des
 // = [0, 0, yaw rate]. The Raibert gain k may differ along and across the heading (an addition:
 // k_raibert_s along, k_raibert_lateral_s across; equal, it is eq. 17's single k). The horizontal offset from the hip's projection (terms 3-5) is clamped
@@ -131,7 +131,7 @@ struct FootPlacement {
   Eigen::Vector3d raibert_W = Eigen::Vector3d::Zero();   ///< k (v_b - v_b_des), k per heading axis
   Eigen::Vector3d yaw_W = Eigen::Vector3d::Zero();       ///< 1/2 sqrt(z/g) v_b x w_z_des, or (z/g) v_b x w_z_des
   Eigen::Vector3d integral_W = Eigen::Vector3d::Zero();  ///< integral term (input, z dropped)
-  Eigen::Vector3d inset_W = Eigen::Vector3d::Zero();     ///< -side hip_inset_m e_y (heading frame y)
+  Eigen::Vector3d inset_W = Eigen::Vector3d::Zero();     ///< -side min(1, |v_b_des| / full speed) hip_inset_m e_y (e_y: heading frame y)
   Eigen::Vector3d p_WF_des = Eigen::Vector3d::Zero();    ///< foothold target
   bool clamped = false;                                  ///< offset limited to the step ellipse
 };
