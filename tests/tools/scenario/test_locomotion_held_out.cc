@@ -121,8 +121,6 @@ TEST(HeldOut, WalksBackwardAtHalfAMetrePerSecond) {
   EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, -0.5, 0.05);
 }
 
-// A forward command step (no ramp) from standing to 0.5 m/s at 2 s: no fall, and the mean over
-// 6-8 s within 0.05 m/s of the command: measured 0.508 / 0.512 / 0.512 m/s on seeds 101-103.
 // Sideways at 0.5 m/s: the issue asks for the command within 0.05 m/s. The lateral speed is
 // what the estimator reads: with the ankle taken to be at rest in stance (rolling_foot_odometry
 // off) it read 10 % low (0.497 against the true 0.550 m/s, seed 101), the foot rolling on its
@@ -215,11 +213,8 @@ TEST(HeldOut, StopsFromTwoAndAHalfMetresPerSecondWithinTwoSeconds) {
 // issue asks +-0.1; 0.082-0.107 on seeds 101-111); with the feet under the hips +-0.151
 // (0.148-0.256 over 16 seeds). The bound holds the gain (docs/controller.md "Step width").
 TEST(HeldOut, CaseAYawSwingAtTwoAndAHalfMetresPerSecond) {
-  const Scenario sc = [] {
-    Scenario s = load_scenario(test::source_path("config/scenarios/paper_case_a.yaml"));
-    s.plant.seed = kHeldOutSeed;
-    return s;
-  }();
+  Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_a.yaml"));
+  sc.plant.seed = kHeldOutSeed;
   const SilResult r = run_sil(sc, options());
   ASSERT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
   double yaw_max = 0.0;
@@ -228,6 +223,8 @@ TEST(HeldOut, CaseAYawSwingAtTwoAndAHalfMetresPerSecond) {
   EXPECT_LT(yaw_max, 0.125) << "|yaw| over 16-20 s";
 }
 
+// A forward command step (no ramp) from standing to 0.5 m/s at 2 s: no fall, and the mean over
+// 6-8 s within 0.05 m/s of the command: measured 0.508 / 0.512 / 0.512 m/s on seeds 101-103.
 TEST(HeldOut, FollowsAForwardCommandStepOfHalfAMetrePerSecond) {
   const SilResult r = walk_run("  - {t: 0.0, vx: 0.0}\n  - {t: 2.0, vx: 0.5, shape: step}\n  - {t: 8.0, vx: 0.5}\n", 8.0);
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
