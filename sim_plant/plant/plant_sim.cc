@@ -353,7 +353,11 @@ void PlantSim::update_truth() {
         (s == 0 ? t.f_toe_W_N[f] : t.f_heel_W_N[f]) += on_foot;
       }
   }
-  for (int f = 0; f < kNumFeet; ++f) t.f_foot_W_N[f] = t.f_toe_W_N[f] + t.f_heel_W_N[f];
+  for (int f = 0; f < kNumFeet; ++f) {
+    t.f_foot_W_N[f] = t.f_toe_W_N[f] + t.f_heel_W_N[f];
+    t.sole_z_W_m[f] = 1e9;
+    for (int g : foot_geoms_[f]) t.sole_z_W_m[f] = std::min(t.sole_z_W_m[f], d->geom_xpos[3 * g + 2] - m->geom_size[3 * g]);
+  }
   t.disturbance_force_W_N = dist_force_W_;
   t.disturbance_point_W_m = dist_point_W_;
   t.gyro_bias_B = sensors_->gyro_bias();

@@ -77,6 +77,7 @@ struct GroundTruth {
   std::array<double, kNumHydraulic> p_A_Pa{}, p_B_Pa{}, spool{};     ///< actuator states (hydraulic)
   std::array<Eigen::Vector3d, kNumFeet> f_toe_W_N{}, f_heel_W_N{};   ///< ground force on each contact
   std::array<Eigen::Vector3d, kNumFeet> f_foot_W_N{};                ///< toe + heel
+  std::array<double, kNumFeet> sole_z_W_m{};  ///< lowest point of the foot's toe and heel spheres above the floor (z = 0), m
   Eigen::Vector3d disturbance_force_W_N = Eigen::Vector3d::Zero();   ///< applied this period
   Eigen::Vector3d disturbance_point_W_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyro_bias_B = Eigen::Vector3d::Zero();             ///< the sensor model's drawn biases

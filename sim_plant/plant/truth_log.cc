@@ -21,14 +21,15 @@ TruthLog::TruthLog(const std::string& path, int decimation) : decimation_(decima
   for (const char* foot : {"l", "r"})
     for (const char* pt : {"toe", "heel"})
       for (const char* ax : {"x", "y", "z"}) std::fprintf(f_, ",f_%s_%s_W_%s_N", foot, pt, ax);
-  std::fprintf(f_, ",dist_force_W_x_N,dist_force_W_y_N,dist_force_W_z_N,dist_point_W_x_m,dist_point_W_y_m,dist_point_W_z_m\n");
+  std::fprintf(f_, ",dist_force_W_x_N,dist_force_W_y_N,dist_force_W_z_N,dist_point_W_x_m,dist_point_W_y_m,dist_point_W_z_m");
+  std::fprintf(f_, ",sole_z_l_m,sole_z_r_m\n");
 }
 
 TruthLog::~TruthLog() {
   if (f_) std::fclose(f_);
 }
 
-int TruthLog::columns() { return 14 + 3 * (kNumHydraulic + kNumAnkles) + 2 * kNumHydraulic + 12 + 6; }
+int TruthLog::columns() { return 14 + 3 * (kNumHydraulic + kNumAnkles) + 2 * kNumHydraulic + 12 + 6 + kNumFeet; }
 
 void TruthLog::write(const GroundTruth& t) {
   if (count_++ % decimation_ != 0) return;
@@ -53,7 +54,7 @@ void TruthLog::write(const GroundTruth& t) {
   }
   v3(t.disturbance_force_W_N);
   v3(t.disturbance_point_W_m);
-  std::fprintf(f_, "\n");
+  std::fprintf(f_, ",%.9g,%.9g\n", t.sole_z_W_m[0], t.sole_z_W_m[1]);
 }
 
 void TruthLog::flush() { std::fflush(f_); }

@@ -5,7 +5,8 @@
 //   t_s, p_WB_{x,y,z}_m, quat_WB_{w,x,y,z}, v_WB_W_{x,y,z}_mps, w_WB_B_{x,y,z}_radps,
 //   q_<joint>_rad, qd_<joint>_rad_s, tau_<joint>_Nm for the 8 hydraulic joints then 2 ankles,
 //   pA_<joint>_Pa, pB_<joint>_Pa (hydraulic joints),
-//   f_{l,r}_{toe,heel}_W_{x,y,z}_N, dist_force_W_{x,y,z}_N, dist_point_W_{x,y,z}_m
+//   f_{l,r}_{toe,heel}_W_{x,y,z}_N, dist_force_W_{x,y,z}_N, dist_point_W_{x,y,z}_m,
+//   sole_z_{l,r}_m (the foot's lowest contact-sphere point above the floor)
 #include <cstdio>
 #include <string>
 
