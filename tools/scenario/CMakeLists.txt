@@ -1,5 +1,5 @@
 # strider_scenario: scenario files, command profiles, ground-truth metrics, report JSON.
-add_library(strider_scenario STATIC scenario.cc command_profile.cc metrics.cc json_writer.cc)
+add_library(strider_scenario STATIC scenario.cc command_profile.cc metrics.cc gait_quality.cc json_writer.cc)
 target_include_directories(strider_scenario PUBLIC ${STRIDER_INCLUDE_ROOT})
 target_link_libraries(strider_scenario PUBLIC Eigen3::Eigen PRIVATE strider_yaml strider_plant_scenario strider_warnings)
 

@@ -137,6 +137,7 @@ std::vector<TruthSample> read_truth_csv(const std::string& path, std::vector<Log
     toe_heel[f][0] = c.at(path, std::string("f_") + side[f] + "_toe_W_x_N");
     toe_heel[f][1] = c.at(path, std::string("f_") + side[f] + "_heel_W_x_N");
   }
+  const int sole_z = c.at(path, "sole_z_l_m");  // then sole_z_r_m
   std::array<int, 8> q{}, qd{}, tau{};
   for (int j = 0; j < 8; ++j) {
     q[j] = c.at(path, "q_" + std::string(robot::kHydraulicJointNames[j]) + "_rad");
@@ -167,6 +168,7 @@ std::vector<TruthSample> read_truth_csv(const std::string& path, std::vector<Log
         row.f_foot_true_W_N[f] = toe + heel;
         row.fz_toe_true_N[f] = toe.z();
         row.fz_heel_true_N[f] = heel.z();
+        row.sole_z_true_m[f] = r[sole_z + f];
       }
       for (int j = 0; j < 8; ++j) {
         row.q_true_rad[j] = r[q[j]];
@@ -366,6 +368,14 @@ HilResult run_hil(const Scenario& sc, const HilOptions& opt) {
     res.error = "the plant's ground truth ends at t = " + std::to_string(samples.empty() ? 0.0 : samples.back().t_s) +
                 " s, before the scenario's " + std::to_string(sc.duration_s) + " s";
   res.run.metrics = compute_metrics(sc, samples);
+  {  // gait quality from the truth log's rows (500 Hz), until the first fallen sample
+    GaitQualityMeter gait;
+    for (const LogRow& r : truth_rows) {
+      if (is_fallen(r.truth)) break;
+      gait.add(r.truth.t_s, {r.f_foot_true_W_N[0].z(), r.f_foot_true_W_N[1].z()}, r.sole_z_true_m);
+    }
+    res.run.metrics.gait = gait.result();
+  }
   res.run.completed = res.error.empty() && !samples.empty() && samples.back().t_s >= sc.duration_s - 0.011;
   res.run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;

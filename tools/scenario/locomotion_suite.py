@@ -340,7 +340,9 @@ def agility_runs(seed, plant=None):
             dist += dt * math.hypot(b["vx_mps"], b["vy_mps"])
         return {"fell": rep["fell"], "fall_time_s": rep["fall_time_s"], "peak_fz_N": fz, "yaw_abs_max_rad": yaw,
                 "height_min_m": min(z) if z else None, "height_max_m": max(z) if z else None,
-                "cot_mech": work / (mass * 9.81 * dist) if dist > 0 else None}
+                "cot_mech": work / (mass * 9.81 * dist) if dist > 0 else None,
+                # whole run after 2 s, from report.json gait (plant truth: swing apex above the floor)
+                "swing_apex_p50_m": (rep.get("gait") or {}).get("apex_clearance_p50_m")}
 
     add("gait_2p5", "case A ramp to 2.5 m/s, gait quality over 16-20 s", 20.0,
         [(0, 0, 0, 0, "linear"), (15.0, 2.5, 0, 0, q), (20.0, 2.5, 0, 0, "linear")], gait_ev)

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "tools/scenario/gait_quality.h"
 #include "tools/scenario/scenario.h"
 
 namespace strider::scenario {
@@ -38,6 +39,7 @@ struct Metrics {
   int settled_samples = 0;               ///< samples after the first 2 s (0: the run ended before; the
                                          ///< after-2 s metrics are then undefined and reported as null)
   std::vector<DisturbanceOutcome> disturbances;
+  GaitQuality gait;                      ///< filled by the runner (GaitQualityMeter at the truth rate), until a fall
 };
 
 /// Fall criterion used everywhere (metrics and the runner's early stop).

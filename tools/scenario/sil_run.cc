@@ -105,6 +105,8 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
   // What the nodes apply: before the first leg command their fail-safe (spool centred, motors limp).
   plant::ActuatorCommands pc;
   double fall_t = -1.0;
+  GaitQualityMeter gait;
+  bool gait_fallen = false;
   int last_progress = -1;
   for (long k = 0; k < n_ticks; ++k) {
     const double t = k * cs.servo_period_s;
@@ -147,6 +149,11 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
     if (!opt.bus.command_at_next_sync) to_nodes();
     if (sim.step(pc) != plant::PlantStatus::kOk) break;
     if (opt.bus.command_at_next_sync) to_nodes();
+    if (!gait_fallen) {  // gait quality at the plant rate, until the first fallen sample
+      const plant::GroundTruth& g = sim.truth();
+      gait_fallen = is_fallen(truth_sample(g));
+      if (!gait_fallen) gait.add(g.t_s, {g.f_foot_W_N[0].z(), g.f_foot_W_N[1].z()}, g.sole_z_W_m);
+    }
     if (opt.realtime)
       std::this_thread::sleep_until(wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                 std::chrono::duration<double>((k + 1) * cs.servo_period_s)));
@@ -166,6 +173,7 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
         row.fz_toe_true_N[f] = g.f_toe_W_N[f].z();
         row.fz_heel_true_N[f] = g.f_heel_W_N[f].z();
       }
+      row.sole_z_true_m = g.sole_z_W_m;
       for (int i = 0; i < 8; ++i) {
         row.f_mpc[i] = ctrl.plan().f_mpc[i];
         row.f_total[i] = ctrl.torque().f_total[i];
@@ -194,6 +202,7 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
   }
   res.completed = !samples.empty() && (samples.back().t_s >= sc.duration_s - 0.011 || fall_t >= 0.0);
   res.metrics = compute_metrics(sc, samples);
+  res.metrics.gait = gait.result();
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
 }
@@ -245,6 +254,10 @@ void write_report(const std::string& dir, const Scenario& sc, const SilResult& r
   j.key("roll_abs_max_rad").value(settled(m.roll_abs_max_rad));
   j.key("pitch_abs_max_rad").value(settled(m.pitch_abs_max_rad));
   j.key("yaw_abs_max_rad").value(settled(m.yaw_abs_max_rad)).key("lateral_drift_m").value(m.lateral_drift_m);
+  j.key("gait").begin_object();
+  j.key("peak_fz_N").value(m.gait.peak_fz_N).key("swings").value(static_cast<double>(m.gait.swings));
+  j.key("apex_clearance_p50_m").value(m.gait.apex_p50_m).key("apex_clearance_min_m").value(m.gait.apex_min_m);
+  j.end_object();
   j.key("disturbances").begin_array();
   for (const DisturbanceOutcome& d : m.disturbances) {
     j.begin_object();

@@ -40,6 +40,7 @@ struct LogRow {
   std::array<Eigen::Vector3d, 2> swing_des_W{};        ///< swing trajectory point (eq. 18), W
   std::array<Eigen::Vector3d, 2> v_kin_W{};            ///< base velocity from each leg's kinematics, W
   std::array<double, 2> fz_toe_true_N{}, fz_heel_true_N{};  ///< ground truth normal force at toe / heel
+  std::array<double, 2> sole_z_true_m{};               ///< ground truth sole height above the floor (GroundTruth::sole_z_W_m)
 };
 
 struct TimingStats {
