@@ -113,6 +113,9 @@ TEST(PlantSim, ContactForcesCarryTheWeightAndImuReportsGravity) {
   EXPECT_NEAR(acc.z(), 9.81, 0.05);  // tilt < 0.1 rad: cos > 0.995, plus bias 0.02
   // Zero rate within noise: gyro mean = bias (noise std 5.4e-3/sqrt(1000) = 1.7e-4) + sway < 2e-3.
   EXPECT_LT(gyro_err.norm(), 3e-3) << gyro_err.transpose();
+  // Both feet on the floor: the lowest sphere point at the floor, within the soft contact's
+  // penetration (a few tenths of a mm at this load).
+  for (int f = 0; f < kNumFeet; ++f) EXPECT_NEAR(sim.truth().sole_z_W_m[f], 0.0, 2e-3) << f;
 }
 
 // Gravity off, robot floating: total linear momentum changes by F (t1 - t0).
@@ -133,6 +136,7 @@ TEST(PlantSim, DisturbanceImpulseChangesMomentumByForceTimesDuration) {
   };
   ActuatorCommands zero;  // ideal actuators relax to 0 torque
   for (int k = 0; k < 100; ++k) sim.step(zero);
+  for (int f = 0; f < kNumFeet; ++f) EXPECT_GT(sim.truth().sole_z_W_m[f], 2.0) << f;  // base at 3 m, legs < 1 m
   const Eigen::Vector3d p0 = momentum();
   Disturbance dist;
   dist.t0_s = sim.time_s() + 0.05;
