@@ -26,6 +26,8 @@ ground_contact_clearance_m: 0.011732433509198278
 stance_trust_from_contact_force: false
 # joint torque from pressures less the actuators' modelled seal friction; false: pressures only
 subtract_seal_friction: false
+# fraction of the actuators' modelled seal friction added to a swing leg's force set-point (stance legs: the robot's servo_law.friction_compensation)
+swing_friction_compensation: 0
 # leg odometry: the foot rolls on its sole about its long axis, the ankle moving at w_roll x sole_height_m; false: ankle at rest in stance
 rolling_foot_odometry: true
 # plan eq. 17 for the stance leg during the other's swing, so its swing starts toward a foothold

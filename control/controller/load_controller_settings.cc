@@ -125,6 +125,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "scale the filter's stance weight by the force-based contact probability (with the momentum observer)"),
       field("subtract_seal_friction", s.subtract_seal_friction,
             "joint torque from pressures less the actuators' modelled seal friction; false: pressures only"),
+      field("swing_friction_compensation", s.swing_friction_compensation, closed(0, 1),
+            "fraction of the actuators' modelled seal friction added to a swing leg's force set-point (stance legs: the robot's servo_law.friction_compensation)"),
       field("rolling_foot_odometry", s.rolling_foot_odometry,
             "leg odometry: the foot rolls on its sole about its long axis, the ankle moving at w_roll x sole_height_m; false: ankle at rest in stance"),
       field("plan_next_while_swinging", s.plan_next_while_swinging,

@@ -19,6 +19,7 @@ ServoStage::ServoStage(const robot::RobotConfig& robot, const ControllerSettings
     actuators_.push_back(robot.actuators[j]);
     servo_.emplace_back(robot.actuators[j], robot.servo_law[j]);
     extrapolate_velocity_[j] = robot.servo_law[j].extrapolate_velocity;
+    stance_friction_compensation_[j] = robot.servo_law[j].friction_compensation;
   }
 }
 
@@ -45,6 +46,10 @@ const ActuatorCommand& ServoStage::update(const TorqueCommand& torque, const Sen
       in.q_rad += in.qd_rad_s * dt_s;
       if (have_prev_ && extrapolate_velocity_[j]) in.qd_rad_s += s.qd_rad_s[j] - qd_prev_rad_s_[j];
     }
+    // Seal friction: a swing leg's torques are of the friction's size (controller_settings.h).
+    const bool swinging = torque.valid && !torque.stance[j / kJointsPerLeg];
+    servo_[j].set_friction_compensation(swinging ? settings_.swing_friction_compensation
+                                                 : stance_friction_compensation_[j]);
     const hydraulics::ServoOutput o = servo_[j].update(in, dt_s);
     out_.spool[j] = o.spool;
     out_.tau_des_Nm[j] = tau;

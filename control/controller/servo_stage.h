@@ -26,7 +26,8 @@ class ServoStage {
   /// Clear the servo integrators (activation). Real-time safe.
   void reset();
 
-  /// One servo period. `torque` is the latest THOC output delivered to this tick. Real-time safe.
+  /// One servo period. `torque` is the latest THOC output delivered to this tick; the joints of a
+  /// leg it marks as swinging get settings.swing_friction_compensation. Real-time safe.
   const ActuatorCommand& update(const TorqueCommand& torque, const SensorFrame& s, const EstimatedState& est,
                                 double dt_s);
 
@@ -39,6 +40,7 @@ class ServoStage {
   std::vector<robot::HydraulicActuatorParams> actuators_;  // sized in the constructor
   JointVector qd_prev_rad_s_ = JointVector::Zero();        ///< last tick's measured velocity (prediction)
   std::array<bool, kNumJoints> extrapolate_velocity_{};    ///< per joint, robot servo_law
+  std::array<double, kNumJoints> stance_friction_compensation_{};  ///< per joint, robot servo_law
   bool have_prev_ = false;
   std::vector<hydraulics::HydraulicServoLaw> servo_;       // sized in the constructor
   ActuatorCommand out_;

@@ -18,6 +18,7 @@ namespace strider::controller {
 
 inline constexpr int kNumJoints = 8;   ///< hydraulic joints
 inline constexpr int kNumFeet = 2;
+inline constexpr int kJointsPerLeg = kNumJoints / kNumFeet;  ///< hip yaw, roll, pitch, knee: joint j is on leg j / 4
 using JointVector = Eigen::Matrix<double, kNumJoints, 1>;
 
 // ---- sense (producer: drivers / plant sensor models) ----

@@ -54,4 +54,8 @@ ServoOutput HydraulicServoLaw::update(const ServoInput& in, double dt_s) {
   return out;
 }
 
+void HydraulicServoLaw::set_friction_compensation(double fraction) {
+  gains_.friction_compensation = std::isfinite(fraction) ? std::clamp(fraction, 0.0, 1.0) : 0.0;
+}
+
 }  // namespace strider::hydraulics

@@ -45,6 +45,10 @@ class HydraulicServoLaw {
   /// One period of length dt_s. Real-time safe.
   ServoOutput update(const ServoInput& in, double dt_s);
 
+  /// Fraction of the modelled seal friction added to the force set-point from now on (the
+  /// constructor's gains.friction_compensation until called), clamped to [0, 1]. Real-time safe.
+  void set_friction_compensation(double fraction);
+
   /// Piston force at full opening against a blocked load (p_s A_A - p_r A_B), N: the error normaliser.
   double stall_force_N() const { return stall_force_N_; }
 

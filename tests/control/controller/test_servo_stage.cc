@@ -1,6 +1,7 @@
 // The servo stage's foot-pitch motors: level in swing with damping on the foot's pitch rate in
 // the world, limp in stance. Checked against the law written out by hand from the sagittal chain.
-// And the per-joint velocity extrapolation of the hydraulic servo's prediction.
+// And the per-joint velocity extrapolation of the hydraulic servo's prediction, and the seal
+// friction compensation of swing legs (swing_friction_compensation).
 #include "control/controller/servo_stage.h"
 #include "control/robot/load_robot_config.h"
 #include "tests/support/test_paths.h"
@@ -91,6 +92,47 @@ TEST(ServoStage, VelocityExtrapolationIsPerJoint) {
   EXPECT_GT(a.spool[1], b.spool[1] + 1e-4);
   EXPECT_LT(std::abs(a.spool[1]), 0.9);  // not saturated
   EXPECT_NEAR(a.spool[3], b.spool[3], 1e-12);
+}
+
+// swing_friction_compensation: a swing leg's joints add that share of the actuator's modelled
+// seal friction at the piston velocity to the force set-point; stance legs keep the robot's
+// servo_law.friction_compensation (0). On the first tick (integrator at 0, no extrapolation) the
+// spool then differs by (kp + ki dt) F_friction / stall force, F_friction at r(q + qd dt) qd.
+TEST(ServoStage, SwingFrictionCompensationActsOnSwingLegsOnly) {
+  Fixture x;  // left swings, right stands
+  ControllerSettings comp = x.settings;
+  comp.swing_friction_compensation = 1.0;
+  ASSERT_EQ(x.settings.swing_friction_compensation, 0.0);
+  ServoStage off(x.robot, x.settings), on(x.robot, comp);
+  for (int j = 0; j < kNumJoints; ++j) {
+    x.s.q_rad[j] = 0.1;
+    x.s.qd_rad_s[j] = 0.8;
+    x.s.p_A_Pa[j] = 8.0e6;
+    x.s.p_B_Pa[j] = 9.0e6;
+  }
+  const double dt = 1e-3;
+  const ActuatorCommand a = off.update(x.torque, x.s, x.est, dt);
+  const ActuatorCommand b = on.update(x.torque, x.s, x.est, dt);
+  for (int j = 0; j < kNumJoints; ++j) {
+    const robot::HydraulicActuatorParams& act = x.robot.actuators[j];
+    const robot::ServoLawParams& g = x.robot.servo_law[j];
+    ASSERT_EQ(g.friction_compensation, 0.0);
+    ASSERT_LT(std::abs(b.spool[j]), 0.9) << j;  // not saturated
+    if (j >= kJointsPerLeg) {
+      EXPECT_EQ(a.spool[j], b.spool[j]) << "stance joint " << j;
+      continue;
+    }
+    const double v = act.linkage.moment_arm_m(0.1 + 0.8 * dt) * 0.8;
+    const double stall = hydraulics::HydraulicServoLaw(act, g).stall_force_N();
+    const double expected = (g.kp + g.ki_per_s * dt) * act.friction.force_N(v) / stall;
+    EXPECT_GT(std::abs(expected), 1e-4) << j;
+    EXPECT_NEAR(b.spool[j] - a.spool[j], expected, 1e-9 + 1e-6 * std::abs(expected)) << "swing joint " << j;
+  }
+  // No torque command yet (torque.valid false): every joint is treated as a stance joint.
+  x.torque.valid = false;
+  ServoStage off2(x.robot, x.settings), on2(x.robot, comp);
+  const ActuatorCommand c = off2.update(x.torque, x.s, x.est, dt), d = on2.update(x.torque, x.s, x.est, dt);
+  for (int j = 0; j < kNumJoints; ++j) EXPECT_EQ(c.spool[j], d.spool[j]) << j;
 }
 
 }  // namespace

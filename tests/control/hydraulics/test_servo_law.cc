@@ -116,6 +116,24 @@ TEST(ServoLaw, BadInputGivesNullSpool) {
   EXPECT_EQ(out.spool, 0.0);
 }
 
+// set_friction_compensation switches the share on the fly (the servo stage's swing legs): the
+// force set-point gains share * the seal friction at the piston velocity; out of [0, 1] clamps, NaN is 0.
+TEST(ServoLaw, FrictionCompensationShareIsSetPerCall) {
+  const auto& act = config().actuators[3];
+  robot::ServoLawParams g = config().servo_law[3];
+  g.friction_compensation = 0.0;
+  HydraulicServoLaw law(act, g);
+  const ServoInput in{50.0, 1.0, 0.5, 1e7, 1e7};
+  const double base = law.update(in, 1e-3).force_des_N;
+  const double friction = act.friction.force_N(act.linkage.moment_arm_m(1.0) * 0.5);
+  ASSERT_GT(std::abs(friction), 10.0);
+  for (const auto& [share, expected] : {std::pair{1.0, 1.0}, {0.5, 0.5}, {2.0, 1.0}, {-1.0, 0.0},
+                                         {std::numeric_limits<double>::quiet_NaN(), 0.0}}) {
+    law.set_friction_compensation(share);
+    EXPECT_NEAR(law.update(in, 1e-3).force_des_N, base + expected * friction, 1e-9) << share;
+  }
+}
+
 TEST(ServoLaw, UpdateDoesNotAllocate) {
   HydraulicServoLaw law(config().actuators[3], config().servo_law[3]);
   test::AllocationGuard guard;
