@@ -59,7 +59,7 @@ SPACE = {
     "touchdown_clearance_m": (0.02, 0.06, False),
     "ground_contact_clearance_m": (-0.005, 0.012, False),  # < 0: only a foot below the stance foot
     "stance_trust_from_contact_force": (0.0, 1.0, False),  # > 0.5: true
-    "fz_max_N": (600.0, 1200.0, False),
+    "fz_max_N": (600.0, 1400.0, False),
     "foot_placement.max_step_m": (0.12, 0.45, False),
     "foot_placement.max_lateral_step_m": (0.12, 0.45, False),
     "gait.late_touchdown_max_s": (0.03, 0.12, False),
@@ -70,6 +70,10 @@ SPACE = {
     "fore_aft_mu_scale": (0.6, 1.6, False),  # mpc and thoc: |f_x| <= scale mu f_z (< 1: more lateral mu)
     "posture_integral.ki_per_s3": (0.0, 80.0, False),  # roll and pitch
     "posture_integral.ki_yaw_per_s3": (0.0, 80.0, False),
+    "swing_friction_compensation": (0.0, 1.0, False),  # share of the seal friction compensated in swing legs
+    "gait.landing_max_s": (0.0, 0.04, False),  # < 0.005: 0 (off): a kinematic touchdown lands at a bounded speed
+    "gait.landing_holds_liftoff": (0.0, 1.0, False),  # > 0.5: true
+    "landing.max_speed_mps": (0.2, 1.0, False),
     # Hydraulic servo law (robot config servo_law, control/hydraulics/servo_law.h): written into a
     # copy of config/robot/strider.yaml per candidate.
     # kp per joint kind; upper bounds: the blocked-joint step of test_servo_law settles within
@@ -81,7 +85,8 @@ SPACE = {
 }
 ROBOT_YAML = os.path.join(ROOT, "config", "robot", "strider.yaml")
 
-# (scenario file, duration s, kind): kind "walk" scores tracked speed, "push" the pushes.
+# (scenario file, duration s, kind): kind "walk" scores tracked speed, "push" the pushes, "stop"
+# the speed after a commanded stop.
 # "regression": the closed-loop tests' scenarios; "paper": those and the full case A.
 SUITES = {
     "regression": [
@@ -97,6 +102,10 @@ SUITES["cases"] = [("config/scenarios/paper_case_b.yaml", 12.0, "push"), ("confi
 # The same with case A held at 2.5 m/s for 10 s (tools/tune/scenarios/paper_case_a_hold.yaml).
 SUITES["cases_long"] = [("config/scenarios/paper_case_b.yaml", 12.0, "push"),
                         ("tools/tune/scenarios/paper_case_a_hold.yaml", 25.0, "walk")]
+# Issue 16's training suite: the two cases, the stop from 2.5 m/s, the turn at speed and short pushes.
+SUITES["locomotion"] = SUITES["cases"] + [("tools/tune/scenarios/stop_2p5.yaml", 15.0, "stop"),
+                                          ("tools/tune/scenarios/turn_1p5.yaml", 12.0, "walk"),
+                                          ("tools/tune/scenarios/push_short_1mps.yaml", 11.5, "push")]
 SUITES["push"] = [("config/scenarios/walk_1mps.yaml", 8.0, "walk"), ("config/scenarios/paper_case_b.yaml", 12.0, "push")]
 
 
@@ -119,6 +128,7 @@ def settings_yaml(p):
         f"touchdown_clearance_m: {p['touchdown_clearance_m']!r}",
         f"ground_contact_clearance_m: {p['ground_contact_clearance_m']!r}",
         f"stance_trust_from_contact_force: {flag(p['stance_trust_from_contact_force'])}",
+        f"swing_friction_compensation: {p['swing_friction_compensation']!r}",
         f"plan_next_while_swinging: {flag(p['plan_next_while_swinging'])}",
         f"mpc: {{{'horizon_prediction: 10, horizon_control: 3, ' if p['mpc.long_horizon'] > 0.5 else ''}"
         f"mu: {p['mu']!r}, fore_aft_mu_scale: {p['fore_aft_mu_scale']!r}, fz_max_N: {p['fz_max_N']!r}}}",
@@ -126,7 +136,10 @@ def settings_yaml(p):
         f"contact_on_N: {p['gait.contact_on_N']!r}, contact_off_N: {0.5 * p['gait.contact_on_N']!r}, "
         f"early_touchdown_phase: {p['gait.early_touchdown_phase']!r}, "
         f"expected_touchdown_phase: {p['gait.expected_touchdown_phase']!r}, "
-        f"late_touchdown_max_s: {p['gait.late_touchdown_max_s']!r}}}",
+        f"late_touchdown_max_s: {p['gait.late_touchdown_max_s']!r}, "
+        f"landing_max_s: {p['gait.landing_max_s'] if p['gait.landing_max_s'] >= 0.005 else 0.0!r}, "
+        f"landing_holds_liftoff: {flag(p['gait.landing_holds_liftoff'])}}}",
+        f"landing: {{max_speed_mps: {p['landing.max_speed_mps']!r}}}",
         f"foot_placement: {{k_raibert_s: {p['foot_placement.k_raibert_s']!r}, "
         f"k_raibert_lateral_s: {p['foot_placement.k_raibert_lateral_s']!r}, "
         f"k_integral: {p['foot_placement.k_integral']!r}, max_step_m: {p['foot_placement.max_step_m']!r}, "
@@ -228,6 +241,11 @@ def run_candidate(args, idx, p, scenarios):
         score += survived
         name = os.path.basename(path)[:-5]
         detail[name] = round(survived, 2)
+        if kind == "stop":
+            # The stop: the speed over the last 2 s, in full below 0.05 m/s (issue 16), none from 0.5 m/s.
+            v = abs(r["vx_mean_last2s_mps"]) if not r["fell"] else 1e9
+            score += max(0.0, min(1.0, (0.5 - v) / 0.45))
+            detail[name + "_v"] = r["vx_mean_last2s_mps"]
         if kind == "walk":
             v_cmd = max(r["vx_cmd_final_mps"], 1e-6)
             score += (r["max_tracked_speed_mps"] or 0.0) / v_cmd
@@ -238,6 +256,16 @@ def run_candidate(args, idx, p, scenarios):
                      abs(r["height_min_m"] - 0.75) <= 0.02 and abs(r["height_max_m"] - 0.75) <= 0.02)
             score += 0.5 if clean else 0.0
             detail[name + "_clean"] = int(clean)
+        if args.gait_score and kind in ("walk", "push", "stop"):
+            # Gait quality from the plant's truth (report.json gait): half for the median swing
+            # apex reaching --apex-target (a swing, not a shuffle), half for the peak vertical
+            # contact force within 1.5 kN (issue 16's touchdown bound).
+            g = r.get("gait") or {}
+            apex = g.get("apex_clearance_p50_m") or 0.0
+            peak = g.get("peak_fz_N") or 1e9
+            score += 0.5 * min(1.0, max(apex, 0.0) / args.apex_target) + 0.5 * min(1.0, 1500.0 / max(peak, 1.0))
+            detail[name + "_apex"] = round(apex, 4)
+            detail[name + "_peak"] = round(peak)
         if kind == "push" and r["disturbances"]:
             # Half for surviving a push, half for being back at the commanded speed within 3 s
             # (the issue's case B threshold).
@@ -258,11 +286,15 @@ def main():
     ap.add_argument("--seeds", default="1,2", help="plant sensor seeds, comma separated")
     ap.add_argument("--suite", choices=sorted(SUITES), default="regression",
                     help="scenarios scored: regression (the closed-loop tests'), paper (and the full case A), "
-                         "push (the 1 m/s walk and case B)")
+                         "push (the 1 m/s walk and case B), cases (case A and B), cases_long, locomotion (the cases, the "
+                         "stop from 2.5 m/s, the turn at 1.5 m/s, short pushes at 1 m/s: issue 16)")
     ap.add_argument("--center", help="JSON file with a candidate's parameters (best.json, default_center.json)")
     ap.add_argument("--uniform-share", type=float, default=0.3, help="share of candidates drawn uniformly")
     ap.add_argument("--perturb-share", type=float, default=0.4, help="share of the parameters perturbed per candidate")
     ap.add_argument("--perturb-width", type=float, default=0.15, help="perturbation std as a share of each range")
+    ap.add_argument("--gait-score", action="store_true",
+                    help="also score the gait quality of walks and pushes: swing apex and peak contact force (report.json gait)")
+    ap.add_argument("--apex-target", type=float, default=0.03, help="m, swing apex clearance scored in full (--gait-score)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--rng-seed", type=int, default=1)
     ap.add_argument("--min-score", type=float, help="exit 1 if the best score is below this (smoke test)")
