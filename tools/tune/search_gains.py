@@ -6,7 +6,8 @@ compiled defaults) run through `strider-scenario run` on a suite of scenarios an
 seeds; the score adds, per run, the fraction of the scenario survived, the tracked speed
 over the commanded one for walking scenarios (and 0.5 for a clean run: no fall, |roll| <= 0.05
 rad, height within 0.75 +- 0.02 m), per push half for surviving it and half for being back at
-the commanded speed within 3 s. Candidates are drawn around a centre (the defaults, or
+the commanded speed within 3 s; with --gait-score, walks, pushes and stops also score the
+swing apex and the peak foot force (report.json gait). Candidates are drawn around a centre (the defaults, or
 --center FILE's values) by perturbing a random subset of the parameters, plus some drawn
 uniformly from the whole range.
 
@@ -254,12 +255,15 @@ def run_candidate(args, idx, p, scenarios):
             # 0.75 +- 0.02 m throughout (after the first 2 s), the paper's case A thresholds.
             clean = (not r["fell"] and r["roll_abs_max_rad"] <= 0.05 and
                      abs(r["height_min_m"] - 0.75) <= 0.02 and abs(r["height_max_m"] - 0.75) <= 0.02)
+            if args.gait_score:  # and upright: a gait leaning 0.3 rad forward is not one to keep
+                clean = clean and r["pitch_abs_max_rad"] <= 0.1
             score += 0.5 if clean else 0.0
             detail[name + "_clean"] = int(clean)
         if args.gait_score and kind in ("walk", "push", "stop"):
             # Gait quality from the plant's truth (report.json gait): half for the median swing
             # apex reaching --apex-target (a swing, not a shuffle), half for the peak vertical
-            # contact force within 1.5 kN (issue 16's touchdown bound).
+            # contact force within 1.5 kN (issue 16's touchdown bound); "clean" above also
+            # asks |pitch| <= 0.1 rad with --gait-score.
             g = r.get("gait") or {}
             apex = g.get("apex_clearance_p50_m") or 0.0
             peak = g.get("peak_fz_N") or 1e9
@@ -293,7 +297,8 @@ def main():
     ap.add_argument("--perturb-share", type=float, default=0.4, help="share of the parameters perturbed per candidate")
     ap.add_argument("--perturb-width", type=float, default=0.15, help="perturbation std as a share of each range")
     ap.add_argument("--gait-score", action="store_true",
-                    help="also score the gait quality of walks and pushes: swing apex and peak contact force (report.json gait)")
+                    help="also score the gait quality of walks, pushes and stops: swing apex and peak contact force "
+                         "(report.json gait), and ask a clean walk for |pitch| <= 0.1 rad")
     ap.add_argument("--apex-target", type=float, default=0.03, help="m, swing apex clearance scored in full (--gait-score)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--rng-seed", type=int, default=1)
