@@ -303,6 +303,9 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--rng-seed", type=int, default=1)
     ap.add_argument("--min-score", type=float, help="exit 1 if the best score is below this (smoke test)")
+    ap.add_argument("--range", action="append", default=[], metavar="KEY=LOW,HIGH",
+                    help="search KEY within [LOW, HIGH] instead of its default range (repeatable); the centre is "
+                         "clamped into it, e.g. --range ground_contact_clearance_m=-0.005,0.003")
     ap.add_argument("--fix", action="append", default=[], metavar="KEY=VALUE",
                     help="hold a parameter at VALUE in every candidate (repeatable), e.g. --fix swing.start_at_rest=1")
     args = ap.parse_args()
@@ -315,6 +318,18 @@ def main():
             fixed[key] = float(value)
         except ValueError:
             sys.exit(f"--fix {item}: VALUE must be a number")
+    for item in args.range:
+        key, sep, value = item.partition("=")
+        bounds = value.split(",")
+        if not sep or key not in SPACE or len(bounds) != 2:
+            sys.exit(f"--range {item}: expected KEY=LOW,HIGH with KEY one of {sorted(SPACE)}")
+        try:
+            lo, hi = float(bounds[0]), float(bounds[1])
+        except ValueError:
+            sys.exit(f"--range {item}: LOW and HIGH must be numbers")
+        if not lo < hi or (SPACE[key][2] and lo <= 0.0):
+            sys.exit(f"--range {item}: expected LOW < HIGH (and LOW > 0 for the log-uniform {key})")
+        SPACE[key] = (lo, hi, SPACE[key][2])
     for sub in ("cfg", "runs", "scenarios"):
         os.makedirs(os.path.join(args.out, sub), exist_ok=True)
     scenarios = [(scenario_with_seed(src, int(s), os.path.join(args.out, "scenarios")), dur, kind)
@@ -323,6 +338,8 @@ def main():
     if centre is not None and set(centre) != set(SPACE):
         sys.exit(f"{args.center}: expected exactly the parameters {sorted(SPACE)}; "
                  f"missing {sorted(set(SPACE) - set(centre))}, unknown {sorted(set(centre) - set(SPACE))}")
+    if centre is not None:  # into the (possibly narrowed) ranges
+        centre = {k: min(SPACE[k][1], max(SPACE[k][0], v)) for k, v in centre.items()}
     rng = random.Random(args.rng_seed)
     jobs = []
     for i in range(args.candidates):
