@@ -16,3 +16,14 @@ add_test(NAME tune_hill_climb_smoke
           --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 1.95
           -- --seeds 1 --jobs 1)
 set_tests_properties(tune_hill_climb_smoke PROPERTIES LABELS "tools;closed_loop" TIMEOUT 300)
+
+# The gait-quality score and a narrowed range (issue 16's re-search): the shipped defaults on the
+# two cases score 2.25 on seed 1 without --gait-score and 2.58 with it (the shuffle's 5-8 mm swing
+# apex and 3.1-3.6 kN peaks earn 0.33-0.41 of each run's gait point), so above 2.4 only if the
+# report's gait block is read and scored; --range clamps nothing here (the defaults are inside it).
+add_test(NAME tune_search_gait_smoke
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/tune/search_gains.py --build ${CMAKE_BINARY_DIR}
+          --out ${CMAKE_CURRENT_BINARY_DIR}/gait_smoke --candidates 1 --seeds 1 --jobs 1 --suite cases
+          --gait-score --range swing_friction_compensation=0,0.5
+          --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 2.4)
+set_tests_properties(tune_search_gait_smoke PROPERTIES LABELS "tools;closed_loop" TIMEOUT 300)
