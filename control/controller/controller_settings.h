@@ -127,8 +127,8 @@ struct ControllerSettings {
   bool subtract_seal_friction = false;
   /// Fraction (0..1) of the actuators' modelled seal friction at the measured piston velocity
   /// added to the force set-point of a swing leg's joints (the robot config's
-  /// servo_law.friction_compensation stays for stance legs). Why (docs/controller.md "Swing
-  /// friction"): a swing leg needs 0-30 N m, and the seals' 80 N + 500 N s/m through a 5 cm
+  /// servo_law.friction_compensation stays for stance legs). Why (docs/controller.md "Swing-leg
+  /// seal friction"): a swing leg needs 0-30 N m, and the seals' 80 N + 500 N s/m through a 5 cm
   /// arm take 4-16 N m of it, so uncompensated the foot rose 4-12 mm against a 42 mm reference.
   double swing_friction_compensation = 0.0;
   /// Leg odometry with the foot rolling on its sole about its long axis (the ankle moves at
