@@ -2,14 +2,14 @@
 """Random search of controller settings in lockstep SIL (docs/controller.md, "Tuning").
 
 Each candidate is a controller settings YAML (only the searched keys; the rest keep the
-compiled defaults) run through `strider-scenario run` on a suite of scenarios and sensor
-seeds; the score adds, per run, the fraction of the scenario survived, the tracked speed
-over the commanded one for walking scenarios (and 0.5 for a clean run: no fall, |roll| <= 0.05
-rad, height within 0.75 +- 0.02 m), per push half for surviving it and half for being back at
-the commanded speed within 3 s; with --gait-score, walks, pushes and stops also score the
-swing apex and the peak foot force (report.json gait). Candidates are drawn around a centre (the defaults, or
---center FILE's values) by perturbing a random subset of the parameters, plus some drawn
-uniformly from the whole range.
+compiled defaults) run through `strider-scenario run` on a suite of scenarios and sensor seeds;
+the score adds, per run, the fraction of the scenario survived, the tracked speed over the
+commanded one for walking scenarios (and 0.5 for a clean run: no fall, |roll| <= 0.05 rad,
+height within 0.75 +- 0.02 m), per push half for surviving it and half for being back at the
+commanded speed within 3 s; with --gait-score, walks, pushes and stops also score the swing
+apex and the peak foot force (report.json gait). Candidates are drawn around a centre (the
+defaults, or --center FILE's values) by perturbing a random subset of the parameters, plus some
+drawn uniformly from the whole range.
 
   tools/tune/search_gains.py --build build --out /tmp/tune --candidates 200
   tools/tune/search_gains.py --build build --out /tmp/tune --center tools/tune/default_center.json
