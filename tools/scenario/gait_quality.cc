@@ -25,7 +25,6 @@ void GaitQualityMeter::add(double t_s, const std::array<double, 2>& fz_N, const 
         apexes_m_.push_back(ft.apex_m);  // touchdown at change_t_s ends the swing
       ft.stance = raw;
       ft.change_t_s = -1.0;
-      if (raw) ft.seen_stance = true;
     }
     if (ft.stance && ft.change_t_s < 0.0) ft.seen_stance = true;
   }
