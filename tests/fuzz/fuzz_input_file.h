@@ -1,7 +1,8 @@
 #pragma once
 // The config and scenario loaders read files: a fuzz input is written to one file of a private
-// directory (created once per process, links to the source tree's config/ subdirectories so
-// relative paths in the input can resolve), and each loader's error must start with that path.
+// directory (a fresh mkdtemp directory per process, removed at exit, with links to the source
+// tree's config/ subdirectories so relative paths in the input can resolve), and each loader's
+// error must start with that path.
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
