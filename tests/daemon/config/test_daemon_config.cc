@@ -122,6 +122,7 @@ class BrokenFile : public ::testing::TestWithParam<BadCase> {
     for (char& ch : name)
       if (ch == '/') ch = '_';
     dir_ = fs::temp_directory_path() / ("strider_daemon_cfg_" + std::to_string(::getpid()) + "_" + name);
+    fs::remove_all(dir_);  // a crashed run with the same pid may have left one behind
     fs::create_directories(dir_);
     for (const char* sub : {"robot", "controller", "can", "dds"})
       fs::create_directory_symlink(test::source_path(std::string("config/") + sub), dir_ / sub);
