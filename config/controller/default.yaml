@@ -28,6 +28,8 @@ stance_trust_from_contact_force: false
 subtract_seal_friction: false
 # fraction of the actuators' modelled seal friction added to a swing leg's force set-point (stance legs: the robot's servo_law.friction_compensation)
 swing_friction_compensation: 0
+# share of a swing joint's flow-compensation velocity taken from the swing reference (the rest: measured); 0: measured only
+swing_flow_reference: 0
 # leg odometry: the foot rolls on its sole about its long axis, the ankle moving at w_roll x sole_height_m; false: ankle at rest in stance
 rolling_foot_odometry: true
 # plan eq. 17 for the stance leg during the other's swing, so its swing starts toward a foothold

@@ -131,6 +131,12 @@ struct ControllerSettings {
   /// seal friction"): a swing leg needs 0-30 N m, and the seals' 80 N + 500 N s/m through a 5 cm
   /// arm take 4-16 N m of it, so uncompensated the foot rose 4-12 mm against a 42 mm reference.
   double swing_friction_compensation = 0.0;
+  /// Share (0..1) of a swing leg's joint velocity that the servo's flow compensation takes from
+  /// the swing reference (TorqueCommand::qd_ref_rad_s) instead of the measured motion: the valve
+  /// opens for the motion the swing asks for, not the one the leg has. 0: measured only. Why
+  /// (docs/controller.md "Swing tracking"): under the force loop alone the swing foot lagged its
+  /// reference by 12-30 ms and dove onto the ground at ~1 m/s to catch up.
+  double swing_flow_reference = 0.0;
   /// Leg odometry with the foot rolling on its sole about its long axis (the ankle moves at
   /// w_roll x sole_height_m over the contact line); false: the ankle is at rest in stance
   bool rolling_foot_odometry = true;

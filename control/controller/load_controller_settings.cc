@@ -127,6 +127,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "joint torque from pressures less the actuators' modelled seal friction; false: pressures only"),
       field("swing_friction_compensation", s.swing_friction_compensation, closed(0, 1),
             "fraction of the actuators' modelled seal friction added to a swing leg's force set-point (stance legs: the robot's servo_law.friction_compensation)"),
+      field("swing_flow_reference", s.swing_flow_reference, closed(0, 1),
+            "share of a swing joint's flow-compensation velocity taken from the swing reference (the rest: measured); 0: measured only"),
       field("rolling_foot_odometry", s.rolling_foot_odometry,
             "leg odometry: the foot rolls on its sole about its long axis, the ankle moving at w_roll x sole_height_m; false: ankle at rest in stance"),
       field("plan_next_while_swinging", s.plan_next_while_swinging,

@@ -46,8 +46,14 @@ const ActuatorCommand& ServoStage::update(const TorqueCommand& torque, const Sen
       in.q_rad += in.qd_rad_s * dt_s;
       if (have_prev_ && extrapolate_velocity_[j]) in.qd_rad_s += s.qd_rad_s[j] - qd_prev_rad_s_[j];
     }
+    in.qd_flow_rad_s = in.qd_rad_s;
     // Seal friction: a swing leg's torques are of the friction's size (controller_settings.h).
     const bool swinging = torque.valid && !torque.stance[j / kJointsPerLeg];
+    // A swing joint's valve opens (partly) for the reference motion (swing_flow_reference).
+    if (swinging && torque.qd_ref_valid[j / kJointsPerLeg]) {
+      const double share = settings_.swing_flow_reference;
+      in.qd_flow_rad_s = (1.0 - share) * in.qd_rad_s + share * torque.qd_ref_rad_s[j];
+    }
     servo_[j].set_friction_compensation(swinging ? settings_.swing_friction_compensation
                                                  : stance_friction_compensation_[j]);
     const hydraulics::ServoOutput o = servo_[j].update(in, dt_s);

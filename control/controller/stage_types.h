@@ -79,6 +79,11 @@ struct TorqueCommand {
   double solve_time_us = 0.0;
   std::array<double, thoc::kNumLevels> level_residual{};
   thoc::FootWrenches f_total = thoc::FootWrenches::Zero();
+  /// Joint velocities of each swing leg's reference (rad/s): the swing foot's reference velocity
+  /// and yaw rate (W) through the leg's contact Jacobian at the estimate, the base's motion
+  /// taken off; zero on stance legs and where qd_ref_valid is false (leg Jacobian near singular).
+  JointVector qd_ref_rad_s = JointVector::Zero();
+  std::array<bool, kNumFeet> qd_ref_valid{};
   bool valid = false;
 };
 

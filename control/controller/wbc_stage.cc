@@ -1,5 +1,7 @@
 #include "control/controller/wbc_stage.h"
 
+#include <Eigen/LU>
+
 #include <cmath>
 
 #include "control/controller/estimation_stage.h"
@@ -53,6 +55,29 @@ void WbcStage::jacobian_transpose(const thoc::ThocInput& in) {
   }
   out_.f_total = in.f_mpc;
   out_.thoc_status = 0;
+}
+
+void WbcStage::swing_joint_velocities() {
+  for (int f = 0; f < kNumFeet; ++f) {
+    out_.qd_ref_rad_s.segment<kJointsPerLeg>(kJointsPerLeg * f).setZero();
+    out_.qd_ref_valid[f] = false;
+    if (in_.stance[f]) continue;
+    // [w_z; v_W] of the foot = J_base u_base + J_leg qd_leg (contact_jacobian's rows): the leg's
+    // share of the reference twist, solved for the leg's four joints.
+    model::contact_jacobian(model_, data_, frame_[f], Jc_);
+    const Eigen::Matrix4d J_leg = Jc_.block<4, kJointsPerLeg>(0, 6 + kJointsPerLeg * f);
+    const Eigen::PartialPivLU<Eigen::Matrix4d> lu(J_leg);
+    // Near a singular leg (knee straight, hip roll and yaw axes aligned) the solve amplifies the
+    // reference: no reference then (the servo keeps the measured motion).
+    if (!(std::abs(lu.determinant()) > kMinLegJacobianDeterminant)) continue;
+    const thoc::SwingReference& r = in_.swing[f];
+    Eigen::Vector4d twist(r.yaw_rate_des_radps, r.v_W_des.x(), r.v_W_des.y(), r.v_W_des.z());
+    twist.noalias() -= Jc_.block<4, 6>(0, 0) * u_.head<6>();
+    const Eigen::Vector4d qd = lu.solve(twist);
+    if (!qd.allFinite()) continue;
+    out_.qd_ref_rad_s.segment<kJointsPerLeg>(kJointsPerLeg * f) = qd;
+    out_.qd_ref_valid[f] = true;
+  }
 }
 
 const TorqueCommand& WbcStage::update(const EstimatedState& est, const MpcPlan& plan, const MotionCommand& cmd,
@@ -129,6 +154,8 @@ const TorqueCommand& WbcStage::update(const EstimatedState& est, const MpcPlan& 
     const Eigen::Vector3d p = model::frame_pose(model_, data_, frame_[f]).translation();
     set_swing_reference(f, gait::landing_reference(settings_.landing, p, v, est.z_sole_low_W_m[f] - z_land_target_W_m_[f]));
   }
+
+  swing_joint_velocities();
 
   out_.t_s = est.t_s;
   out_.stance = in_.stance;

@@ -37,6 +37,12 @@ class WbcStage {
 
  private:
   void jacobian_transpose(const thoc::ThocInput& in);
+  /// TorqueCommand::qd_ref_rad_s of the legs THOC treats as swinging (in_.stance false), from
+  /// in_.swing and the model at the estimate (after compute_all).
+  void swing_joint_velocities();
+  /// |det| (m^3: three rows of m/s per rad/s, the yaw row unitless) of a leg's 4 x 4 contact
+  /// Jacobian below which swing_joint_velocities counts the leg as singular.
+  static constexpr double kMinLegJacobianDeterminant = 1e-4;
 
   const model::Model& model_;
   ControllerSettings settings_;

@@ -17,7 +17,7 @@ HydraulicServoLaw::HydraulicServoLaw(const robot::HydraulicActuatorParams& actua
 ServoOutput HydraulicServoLaw::update(const ServoInput& in, double dt_s) {
   ServoOutput out;
   const double r_m = act_.linkage.moment_arm_m(in.q_rad);
-  if (!std::isfinite(in.tau_des_Nm) || !std::isfinite(in.q_rad) || !std::isfinite(in.qd_rad_s) ||
+  if (!std::isfinite(in.tau_des_Nm) || !std::isfinite(in.q_rad) || !std::isfinite(in.qd_rad_s) || !std::isfinite(in.qd_flow_rad_s) ||
       !std::isfinite(in.p_A_Pa) || !std::isfinite(in.p_B_Pa) || !std::isfinite(dt_s) || dt_s <= 0.0 ||
       std::abs(r_m) < 1e-4) {
     out.status = ServoStatus::kBadInput;
@@ -32,13 +32,15 @@ ServoOutput HydraulicServoLaw::update(const ServoInput& in, double dt_s) {
   const double e = (out.force_des_N - out.force_meas_N) / stall_force_N_;
 
   // Flow compensation: spool that passes Q_A = A_A xdot into A and Q_B = A_B xdot out of B
-  // at the present edge drops (orifice equation inverted), averaged over both chambers.
+  // at the present edge drops (orifice equation inverted), averaged over both chambers; xdot is
+  // the piston speed of qd_flow_rad_s (the measured motion, or a swing leg's reference).
   const double ps = act_.supply_pressure_Pa, pr = act_.return_pressure_Pa;
   const double lam = act_.valve.laminar_pressure_Pa;
-  const double dpA = v_m_s >= 0.0 ? ps - in.p_A_Pa : in.p_A_Pa - pr;
-  const double dpB = v_m_s >= 0.0 ? in.p_B_Pa - pr : ps - in.p_B_Pa;
-  const double xA = area_A_m2_ * v_m_s / (K_ * std::sqrt(std::max(dpA, lam)));
-  const double xB = area_B_m2_ * v_m_s / (K_ * std::sqrt(std::max(dpB, lam)));
+  const double v_flow_m_s = r_m * in.qd_flow_rad_s;
+  const double dpA = v_flow_m_s >= 0.0 ? ps - in.p_A_Pa : in.p_A_Pa - pr;
+  const double dpB = v_flow_m_s >= 0.0 ? in.p_B_Pa - pr : ps - in.p_B_Pa;
+  const double xA = area_A_m2_ * v_flow_m_s / (K_ * std::sqrt(std::max(dpA, lam)));
+  const double xB = area_B_m2_ * v_flow_m_s / (K_ * std::sqrt(std::max(dpB, lam)));
   out.spool_feedforward = gains_.flow_compensation * 0.5 * (xA + xB);
 
   // PI on the normalised force error; the integrator is frozen while the output

@@ -4,8 +4,11 @@
 // force error from the measured chamber pressures (F = p_A A_A - p_B A_B) through
 // a PI gain (the set-point carries the modelled seal friction at the piston velocity,
 // friction_compensation), plus piston-velocity flow compensation (the spool opening that feeds
-// Q = A xdot at the present edge pressure drops), saturated to the valve range.
+// Q = A xdot at the present edge pressure drops, xdot from ServoInput::qd_flow_rad_s), saturated
+// to the valve range.
 // Real-time safe: no allocation, no throw; bad input is a status.
+#include <limits>
+
 #include "control/robot/robot_config.h"
 
 namespace strider::hydraulics {
@@ -23,6 +26,9 @@ struct ServoInput {
   double qd_rad_s = 0.0;     ///< measured joint velocity
   double p_A_Pa = 0.0;       ///< measured cap-side chamber pressure
   double p_B_Pa = 0.0;       ///< measured rod-side chamber pressure
+  /// Joint velocity whose piston flow the flow compensation passes (rad/s): qd_rad_s, or a swing
+  /// leg's reference velocity (ServoStage). No default: left NaN, update() reports kBadInput.
+  double qd_flow_rad_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// One servo period's result.

@@ -8,3 +8,4 @@ strider_add_test(NAME test_planner_stage SOURCES test_planner_stage.cc LIBS stri
 strider_add_test(NAME test_chamber_pressure_prediction SOURCES test_chamber_pressure_prediction.cc
   LIBS strider_controller strider_plant_hydraulics LABELS unit plant)
 strider_add_test(NAME test_wbc_landing SOURCES test_wbc_landing.cc LIBS strider_controller LABELS unit gait)
+strider_add_test(NAME test_wbc_swing_velocity SOURCES test_wbc_swing_velocity.cc LIBS strider_controller LABELS unit gait)

@@ -1,7 +1,8 @@
 // The servo stage's foot-pitch motors: level in swing with damping on the foot's pitch rate in
 // the world, limp in stance. Checked against the law written out by hand from the sagittal chain.
-// And the per-joint velocity extrapolation of the hydraulic servo's prediction, and the seal
-// friction compensation of swing legs (swing_friction_compensation).
+// And the per-joint velocity extrapolation of the hydraulic servo's prediction, the seal
+// friction compensation of swing legs (swing_friction_compensation) and their flow compensation
+// toward the reference velocity (swing_flow_reference).
 #include "control/controller/servo_stage.h"
 #include "control/robot/load_robot_config.h"
 #include "tests/support/test_paths.h"
@@ -133,6 +134,41 @@ TEST(ServoStage, SwingFrictionCompensationActsOnSwingLegsOnly) {
   ServoStage off2(x.robot, x.settings), on2(x.robot, comp);
   const ActuatorCommand c = off2.update(x.torque, x.s, x.est, dt), d = on2.update(x.torque, x.s, x.est, dt);
   for (int j = 0; j < kNumJoints; ++j) EXPECT_EQ(c.spool[j], d.spool[j]) << j;
+}
+
+// swing_flow_reference: a swing leg's joints (with a valid qd_ref) feed the flow compensation
+// (1 - share) qd + share qd_ref; stance legs and a leg without a reference feed the measured qd.
+// With command_delay_ticks 0 the stage runs the law on the measured state, so each joint's spool
+// must equal a fresh law's on that state with that flow velocity.
+TEST(ServoStage, SwingFlowReferenceBlendsTheFlowVelocityOnSwingLegs) {
+  Fixture x;  // left swings, right stands
+  x.settings.swing_flow_reference = 0.75;
+  for (int j = 0; j < kNumJoints; ++j) {
+    x.s.q_rad[j] = 0.2;
+    x.s.qd_rad_s[j] = 0.3;
+    x.s.p_A_Pa[j] = 8.0e6;
+    x.s.p_B_Pa[j] = 9.0e6;
+    x.torque.tau_Nm[j] = 20.0;
+    x.torque.qd_ref_rad_s[j] = -1.5 + 0.5 * j;
+  }
+  const auto expected_spool = [&](int j, double qd_flow) {
+    hydraulics::HydraulicServoLaw law(x.robot.actuators[j], x.robot.servo_law[j]);
+    return law.update({20.0, 0.2, 0.3, 8.0e6, 9.0e6, qd_flow}, 1e-3).spool;
+  };
+  for (const bool valid : {true, false}) {
+    x.torque.qd_ref_valid = {valid, true};  // the right leg's reference is ignored: it stands
+    ServoStage servo(x.robot, x.settings, 0);
+    const ActuatorCommand& a = servo.update(x.torque, x.s, x.est, 1e-3);
+    for (int j = 0; j < kNumJoints; ++j) {
+      const bool blended = valid && j < kJointsPerLeg;
+      const double qd_flow = blended ? 0.25 * 0.3 + 0.75 * x.torque.qd_ref_rad_s[j] : 0.3;
+      ASSERT_LT(std::abs(a.spool[j]), 0.9) << j;  // not saturated
+      EXPECT_NEAR(a.spool[j], expected_spool(j, qd_flow), 1e-12) << "joint " << j << (valid ? "" : ", no reference");
+    }
+    if (valid) {
+      EXPECT_GT(std::abs(a.spool[0] - expected_spool(0, 0.3)), 1e-3);  // the blend changes the command
+    }
+  }
 }
 
 }  // namespace

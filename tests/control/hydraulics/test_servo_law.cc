@@ -44,7 +44,7 @@ LoopResult run_loop(int joint, double tau_des_Nm, double band_Nm, double duratio
   for (int i = 0; i < n; ++i) {
     const double t = i * dt;
     const auto [q, qd] = motion(t);
-    const auto out = law.update({tau_des_Nm, q, qd, plant.state().p_A_Pa, plant.state().p_B_Pa}, dt);
+    const auto out = law.update({tau_des_Nm, q, qd, plant.state().p_A_Pa, plant.state().p_B_Pa, qd}, dt);
     tau = plant.step(out.spool, q, qd, dt);
     errs[i] = tau - tau_des_Nm;
     if (std::abs(errs[i]) > band_Nm) res.settle_s = t + dt;
@@ -104,14 +104,14 @@ TEST(ServoLaw, SaturatesAtSpoolLimit) {
   const auto& act = config().actuators[3];
   HydraulicServoLaw law(act, config().servo_law[3]);
   const double mid = 0.5 * (act.supply_pressure_Pa + act.return_pressure_Pa);
-  const auto out = law.update({1e5, 1.0, 0.0, mid, mid}, 1e-3);
+  const auto out = law.update({1e5, 1.0, 0.0, mid, mid, 0.0}, 1e-3);
   EXPECT_EQ(out.status, ServoStatus::kSaturated);
   EXPECT_DOUBLE_EQ(out.spool, config().servo_law[3].spool_limit);
 }
 
 TEST(ServoLaw, BadInputGivesNullSpool) {
   HydraulicServoLaw law(config().actuators[3], config().servo_law[3]);
-  const auto out = law.update({std::numeric_limits<double>::quiet_NaN(), 1.0, 0.0, 1e7, 1e7}, 1e-3);
+  const auto out = law.update({std::numeric_limits<double>::quiet_NaN(), 1.0, 0.0, 1e7, 1e7, 0.0}, 1e-3);
   EXPECT_EQ(out.status, ServoStatus::kBadInput);
   EXPECT_EQ(out.spool, 0.0);
 }
@@ -123,7 +123,7 @@ TEST(ServoLaw, FrictionCompensationShareIsSetPerCall) {
   robot::ServoLawParams g = config().servo_law[3];
   g.friction_compensation = 0.0;
   HydraulicServoLaw law(act, g);
-  const ServoInput in{50.0, 1.0, 0.5, 1e7, 1e7};
+  const ServoInput in{50.0, 1.0, 0.5, 1e7, 1e7, 0.5};
   const double base = law.update(in, 1e-3).force_des_N;
   const double friction = act.friction.force_N(act.linkage.moment_arm_m(1.0) * 0.5);
   ASSERT_GT(std::abs(friction), 10.0);
@@ -134,11 +134,37 @@ TEST(ServoLaw, FrictionCompensationShareIsSetPerCall) {
   }
 }
 
+// The flow compensation feeds the piston flow of qd_flow_rad_s, whatever the measured velocity
+// (which sets only the friction feed-forward); a caller that leaves qd_flow_rad_s unset (NaN)
+// gets kBadInput and the valve at null, not a silent default.
+TEST(ServoLaw, FlowCompensationFeedsTheFlowVelocity) {
+  const auto& act = config().actuators[3];
+  const robot::ServoLawParams& g = config().servo_law[3];
+  ASSERT_GT(g.flow_compensation, 0.0);
+  const auto feedforward = [&](double qd, double qd_flow) {
+    HydraulicServoLaw law(act, g);
+    return law.update({50.0, 1.0, qd, 8e6, 9e6, qd_flow}, 1e-3).spool_feedforward;
+  };
+  EXPECT_DOUBLE_EQ(feedforward(0.0, 0.5), feedforward(0.5, 0.5));
+  EXPECT_DOUBLE_EQ(feedforward(-2.0, -0.4), feedforward(0.3, -0.4));
+  EXPECT_GT(feedforward(0.0, 0.5), 1e-3);
+  EXPECT_LT(feedforward(0.0, -0.5), -1e-3);
+  EXPECT_EQ(feedforward(0.5, 0.0), 0.0);
+  HydraulicServoLaw law(act, g);
+  ServoInput unset;
+  unset.tau_des_Nm = 50.0;
+  unset.q_rad = 1.0;
+  unset.p_A_Pa = unset.p_B_Pa = 8e6;
+  const ServoOutput out = law.update(unset, 1e-3);
+  EXPECT_EQ(out.status, ServoStatus::kBadInput);
+  EXPECT_EQ(out.spool, 0.0);
+}
+
 TEST(ServoLaw, UpdateDoesNotAllocate) {
   HydraulicServoLaw law(config().actuators[3], config().servo_law[3]);
   test::AllocationGuard guard;
   double s = 0.0;
-  for (int i = 0; i < 100; ++i) s += law.update({50.0, 1.0, 0.5, 1e7, 1e7}, 1e-3).spool;
+  for (int i = 0; i < 100; ++i) s += law.update({50.0, 1.0, 0.5, 1e7, 1e7, 0.5}, 1e-3).spool;
   EXPECT_EQ(guard.count(), 0u);
   EXPECT_TRUE(std::isfinite(s));
 }

@@ -35,7 +35,7 @@ class StandingPd {
     for (int i = 0; i < kNumHydraulic; ++i) {
       const double tau = kp * (sim_.standing_q()[i] - s.q_rad[i]) - kd * s.qd_rad_s[i];
       c.tau_des_Nm[i] = tau;
-      c.spool[i] = servo_[i].update({tau, s.q_rad[i], s.qd_rad_s[i], s.p_A_Pa[i], s.p_B_Pa[i]}, 1e-3).spool;
+      c.spool[i] = servo_[i].update({tau, s.q_rad[i], s.qd_rad_s[i], s.p_A_Pa[i], s.p_B_Pa[i], s.qd_rad_s[i]}, 1e-3).spool;
     }
     // The ankles are the only pitch actuation about the ankle axis (passive joint + 10 N m
     // motor): 2 x 300 N m/rad exceeds the gravity stiffness m g h ~ 330 N m/rad.

@@ -1,0 +1,122 @@
+// WbcStage's swing joint-velocity reference (TorqueCommand::qd_ref_rad_s, the servo's flow
+// reference with swing_flow_reference): moving the base with the estimate's twist and the swing
+// leg's joints with qd_ref must move the foot at the swing reference's velocity and yaw rate.
+// Checked by central differences of the foot frame's pose (forward kinematics only, not the
+// Jacobian the stage solved with), without a malloc-level allocation; a straight leg gives no
+// reference.
+#include "control/controller/cascade_controller.h"
+#include "control/controller/estimation_stage.h"
+#include "control/controller/model_state.h"
+#include "control/controller/wbc_stage.h"
+#include "control/model/algorithms.h"
+#include "control/robot/load_robot_config.h"
+#include "tests/support/alloc_counter.h"
+#include "tests/support/test_paths.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+namespace strider::controller {
+namespace {
+
+struct SwingRun {
+  TorqueCommand out;
+  thoc::SwingReference ref;
+  std::size_t allocations = 0;  ///< malloc-level, in the last update (mid-swing)
+};
+
+class WbcSwingVelocity : public ::testing::Test {
+ protected:
+  robot::RobotConfig robot_ = robot::load_robot_config(test::source_path("config/robot/strider.yaml"));
+  model::Model model_ = load_controller_model(robot_);
+
+  /// A moving, turning base over a bent stance leg; the left leg lifts off and is 40 ms into its swing.
+  EstimatedState moving_estimate(double left_knee_rad) const {
+    EstimatedState est;
+    est.base.p_WB = {0.1, -0.05, 0.75};
+    est.base.quat_WB = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY());
+    est.base.R_WB = est.base.quat_WB.toRotationMatrix();
+    est.base.v_WB_W = {1.2, 0.1, 0.02};
+    est.base.w_WB_W = {0.1, -0.2, 0.3};
+    est.base.w_WB_B = est.base.R_WB.transpose() * est.base.w_WB_W;
+    est.base.valid = true;
+    est.q_rad << 0.1, 0.05, -0.4, left_knee_rad, -0.05, -0.03, -0.5, 1.0;
+    est.qd_rad_s << 0.5, -0.3, 2.0, -1.0, 0.0, 0.0, 0.0, 0.0;
+    est.p_WA = {Eigen::Vector3d(0.1, 0.05, 0.12), Eigen::Vector3d(0.1, -0.15, 0.06)};
+    est.z_sole_low_W_m = {0.06, 0.0};  // left 60 mm above the stance foot: swinging, not at the ground
+    est.f_c_est[1] << 0.0, 0.0, 0.0, 400.0;
+    est.valid = true;
+    return est;
+  }
+
+  SwingRun run(const EstimatedState& est) const {
+    WbcStage wbc(model_, ControllerSettings{});
+    wbc.reset();
+    MpcPlan plan;
+    plan.foothold_W = {Eigen::Vector3d(0.35, 0.1, 0.0), Eigen::Vector3d(0.1, -0.15, 0.0)};
+    plan.base.z_des_m = 0.75;
+    plan.base.w_WB_W_des = {0.0, 0.0, 0.4};
+    plan.yaw_des_rad = 0.3;
+    plan.valid = true;
+    const MotionCommand cmd;  // walk
+    SwingRun r;
+    for (int k = 0; k < 19; ++k) wbc.update(est, plan, cmd, 0.002);
+    {
+      test::AllocationGuard guard;
+      wbc.update(est, plan, cmd, 0.002);
+      r.allocations = guard.count();
+    }
+    r.out = wbc.command();
+    EXPECT_EQ(wbc.gait().state().swing_leg, 0);
+    r.ref = wbc.thoc_input().swing[0];
+    return r;
+  }
+
+  /// Left foot frame pose with the base and the joints moved h along (w, v, qd).
+  Eigen::Isometry3d foot_pose(const EstimatedState& est, const JointVector& qd, double h) const {
+    EstimatedState e = est;
+    e.base.p_WB += h * est.base.v_WB_W;
+    const Eigen::Vector3d wh = h * est.base.w_WB_W;
+    e.base.quat_WB = Eigen::Quaterniond(Eigen::AngleAxisd(wh.norm(), wh.normalized())) * est.base.quat_WB;
+    e.q_rad += h * qd;
+    Eigen::VectorXd q(model_.nq), u(model_.nv);
+    model_state_from_estimate(e, q, u);
+    model::Data data(model_);
+    model::forward_kinematics(model_, data, q, u);
+    return model::frame_pose(model_, data, model_.frame_id(kContactFrames[0]));
+  }
+};
+
+TEST_F(WbcSwingVelocity, JointVelocityReferenceMovesTheFootAtTheSwingReference) {
+  const EstimatedState est = moving_estimate(0.8);
+  const SwingRun r = run(est);
+  ASSERT_FALSE(r.out.stance[0]);
+  ASSERT_TRUE(r.out.qd_ref_valid[0]);
+  EXPECT_EQ(r.allocations, 0u);         // real-time safe with the reference computed
+  EXPECT_FALSE(r.out.qd_ref_valid[1]);  // stance leg: none
+  EXPECT_TRUE(r.out.qd_ref_rad_s.tail<kJointsPerLeg>().isZero());
+  ASSERT_GT(r.ref.v_W_des.norm(), 0.1);  // the foot is meant to move
+  // The other joints' velocities do not move the left foot; only leg 0's joints get qd_ref.
+  JointVector qd = JointVector::Zero();
+  qd.head<kJointsPerLeg>() = r.out.qd_ref_rad_s.head<kJointsPerLeg>();
+  const double h = 1e-6;
+  const Eigen::Isometry3d plus = foot_pose(est, qd, h), minus = foot_pose(est, qd, -h);
+  const Eigen::Vector3d v = (plus.translation() - minus.translation()) / (2.0 * h);
+  const Eigen::AngleAxisd dR(plus.linear() * minus.linear().transpose());
+  const double w_z = dR.angle() * dR.axis().z() / (2.0 * h);
+  EXPECT_NEAR((v - r.ref.v_W_des).norm(), 0.0, 1e-5) << v.transpose() << " vs " << r.ref.v_W_des.transpose();
+  EXPECT_NEAR(w_z, r.ref.yaw_rate_des_radps, 1e-5);
+}
+
+TEST_F(WbcSwingVelocity, StraightLegGivesNoReference) {
+  EstimatedState est = moving_estimate(0.0);
+  est.q_rad.head<2>().setZero();  // hip yaw and roll at 0: hip pitch and knee axes parallel, knee straight
+  const SwingRun r = run(est);
+  ASSERT_FALSE(r.out.stance[0]);
+  EXPECT_FALSE(r.out.qd_ref_valid[0]);
+  EXPECT_TRUE(r.out.qd_ref_rad_s.isZero());
+}
+
+}  // namespace
+}  // namespace strider::controller
