@@ -467,8 +467,17 @@ TEST(VirtualBus, BitrateEmulationSpacesFramesByTheirBitTime) {
     arrival.push_back(static_cast<double>(mono_ns() - t_start));
     stamp.push_back(f.timestamp_ns);
   }
-  // Timestamps are the emulated end-of-frame times: exactly one bit time apart (+-2 ns rounding).
-  for (int i = 1; i < kN; ++i) EXPECT_NEAR(static_cast<double>(stamp[i] - stamp[i - 1]), bit_time_ns, 2.0);
+  // Timestamps are the emulated end-of-frame times: one frame time apart (+-2 ns rounding) while
+  // the hub has the next frame queued, never closer. A sender descheduled for more than a frame
+  // time (the sanitizer stage on 2 busy cores) lets the bus go idle, and the next frame then
+  // starts when it arrives: a longer gap, which the emulation must show. Most gaps are exact.
+  int exact = 0;
+  for (int i = 1; i < kN; ++i) {
+    const double gap = static_cast<double>(stamp[i] - stamp[i - 1]);
+    EXPECT_GE(gap, bit_time_ns - 2.0) << "frame " << i << " overlaps the one before";
+    if (std::abs(gap - bit_time_ns) <= 2.0) ++exact;
+  }
+  EXPECT_GE(exact, (kN - 1) * 3 / 4) << "of " << kN - 1 << " gaps exactly one frame time";
   // Wall-clock arrivals: least-squares slope of arrival time over frame index. Scheduling
   // jitter of the hub and the receiver (up to a few ms when the 2 shared cores are busy) enters
   // each point once, so over 80 frames (86 ms) the slope error stays within a few percent;
