@@ -16,6 +16,8 @@ height_m: 0.75
 sole_height_m: 0.06
 # rad, desired yaw kept within this of the estimate
 max_yaw_lead_rad: 1
+# m, MPC and THOC height reference = commanded height clamped to the estimate +- this; 0: the commanded height
+max_height_error_m: 0
 # m, lateral distance kept between the feet in the heading frame (foothold clamp after eq. 17)
 min_step_width_m: 0.0876220877436395
 # m, swing contact accepted only this close to the stance foot's height

@@ -112,6 +112,12 @@ struct ControllerSettings {
   double height_m = 0.75;          ///< default desired base height
   double sole_height_m = 0.06;     ///< ankle axis above the sole (contact point above the ground)
   double max_yaw_lead_rad = 1.0;   ///< desired yaw kept within this of the estimate (anti wind-up)
+  /// m, >= 0: the height reference of the MPC and of THOC's height task is the commanded height
+  /// clamped to the estimated base height +- this (at the planner's 100 Hz), so a large height
+  /// error asks for a bounded correction; 0: the commanded height. Why (docs/controller.md
+  /// "Height reference bound"): after a 112 N s downward push the legs' full force on a 70 mm
+  /// error rebounded the base at ~0.9 m/s, the feet left the ground and it landed pitched.
+  double max_height_error_m = 0.0;
   double min_step_width_m = 0.08;   ///< lateral distance kept between the feet (heading frame)
   double touchdown_clearance_m = 0.02606276185751543;  ///< swing contact accepted only this close to the stance foot's height
   /// m, a swing foot whose lower sole point is at most this far above the stance foot's counts as

@@ -115,6 +115,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
       field("sole_height_m", s.sole_height_m, kNonNegative,
             "m, ankle axis above the sole (estimator.base.ground_height_m is set separately)"),
       field("max_yaw_lead_rad", s.max_yaw_lead_rad, kPositive, "rad, desired yaw kept within this of the estimate"),
+      field("max_height_error_m", s.max_height_error_m, kNonNegative,
+            "m, MPC and THOC height reference = commanded height clamped to the estimate +- this; 0: the commanded height"),
       field("min_step_width_m", s.min_step_width_m, kNonNegative,
             "m, lateral distance kept between the feet in the heading frame (foothold clamp after eq. 17)"),
       field("touchdown_clearance_m", s.touchdown_clearance_m, kNonNegative,

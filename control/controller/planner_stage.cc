@@ -56,7 +56,11 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
   in_.state.w_WB_W = b.w_WB_W;
   in_.state.v_WB_W = v_com;
   in_.desired.rpy_rad = Eigen::Vector3d(0.0, 0.0, yaw_des_);
-  in_.desired.p_WB_W = Eigen::Vector3d(p_com.x(), p_com.y(), cmd.height_m + com_offset_z);
+  // Height reference: the command, within max_height_error_m of the estimate when that is on.
+  double z_des = cmd.height_m;
+  if (s.max_height_error_m > 0.0)
+    z_des = std::clamp(z_des, b.p_WB.z() - s.max_height_error_m, b.p_WB.z() + s.max_height_error_m);
+  in_.desired.p_WB_W = Eigen::Vector3d(p_com.x(), p_com.y(), z_des + com_offset_z);
   in_.desired.w_WB_W = Eigen::Vector3d(0.0, 0.0, wz);
   in_.desired.v_WB_W = v_des;
 
@@ -133,7 +137,7 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
   plan_.base.R_WB_des = Eigen::AngleAxisd(yaw_des_, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   plan_.base.w_WB_W_des = Eigen::Vector3d(0.0, 0.0, wz);
   plan_.base.wdot_WB_W_des.setZero();
-  plan_.base.z_des_m = cmd.height_m;
+  plan_.base.z_des_m = z_des;
   plan_.base.vz_des_mps = 0.0;
   plan_.base.az_des_mps2 = 0.0;
   plan_.valid = out.status == mpc::MpcStatus::kOk;

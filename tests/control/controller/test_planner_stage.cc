@@ -2,6 +2,7 @@
 // at e T_sw, the swing leg's foothold moves back by v times the shorter time to touchdown plus
 // half the shorter stance, and the next leg's by the shorter wait and swing as well (eq. 17's
 // p_com + v t_to_touchdown and t_stance / 2 v terms; worked out by hand from the settings).
+// And max_height_error_m: the height reference within that bound of the estimate.
 #include "control/controller/cascade_controller.h"
 #include "control/controller/planner_stage.h"
 #include "control/robot/load_robot_config.h"
@@ -64,6 +65,47 @@ TEST(PlannerStage, ExpectedTouchdownPhaseShortensEq17sTiming) {
   // Next leg: lift-off after the rest of the expected swing, then a whole expected swing.
   const double d_next = kV * 2.0 * (e - 1.0) * T + 0.5 * kV * (e - 1.0) * T;
   EXPECT_NEAR(early.next.x() - nominal.next.x(), d_next, 1e-9);
+}
+
+struct HeightPlan {
+  double z_des_m = 0.0;   // THOC's height reference
+  double fz_total_N = 0.0;  // the MPC's vertical force on both feet
+};
+
+// Standing (both feet down) with the base at z_m, the command at 0.75 m.
+HeightPlan stand_at(double z_m, double max_height_error_m) {
+  const robot::RobotConfig robot = robot::load_robot_config(test::source_path("config/robot/strider.yaml"));
+  const model::Model model = load_controller_model(robot);
+  ControllerSettings s;
+  s.max_height_error_m = max_height_error_m;
+  gait::GaitScheduler gait(s.gait);
+  EstimatedState est;
+  est.base.p_WB = {0.0, 0.0, z_m};
+  est.base.valid = true;
+  est.q_rad.setZero();
+  est.p_WA = {Eigen::Vector3d(0.0, 0.1, 0.06), Eigen::Vector3d(0.0, -0.1, 0.06)};
+  est.valid = true;
+  PlannerStage planner(model, s);
+  planner.reset(est);
+  MotionCommand cmd;
+  cmd.mode = Mode::kStand;
+  cmd.height_m = 0.75;
+  const MpcPlan& plan = planner.update(est, gait, cmd);
+  EXPECT_TRUE(plan.valid);
+  return {plan.base.z_des_m, plan.f_mpc[3] + plan.f_mpc[7]};
+}
+
+// After a downward push (base 70 mm low) the bound makes the reference 20 mm above the estimate
+// and the MPC asks for less vertical force than for the whole 70 mm; within the bound, and with
+// it off, the reference is the command.
+TEST(PlannerStage, HeightReferenceStaysWithinMaxHeightErrorOfTheEstimate) {
+  ASSERT_EQ(ControllerSettings{}.max_height_error_m, 0.0);  // off by default
+  const HeightPlan off = stand_at(0.68, 0.0), bounded = stand_at(0.68, 0.02);
+  EXPECT_DOUBLE_EQ(off.z_des_m, 0.75);
+  EXPECT_NEAR(bounded.z_des_m, 0.70, 1e-12);
+  EXPECT_GT(off.fz_total_N, bounded.fz_total_N + 50.0);
+  EXPECT_DOUBLE_EQ(stand_at(0.74, 0.02).z_des_m, 0.75);
+  EXPECT_NEAR(stand_at(0.80, 0.02).z_des_m, 0.78, 1e-12);  // too high: bounded from above too
 }
 
 }  // namespace
