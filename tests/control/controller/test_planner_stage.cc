@@ -16,6 +16,18 @@ namespace {
 constexpr double kV = 1.0;         // m/s forward, equal to the command: no Raibert term
 constexpr double kInSwing = 0.05;  // s of the left swing done
 
+// Base at height z_m moving forward at vx_mps, joints at zero, feet under the hips.
+EstimatedState standing_estimate(double z_m, double vx_mps) {
+  EstimatedState est;
+  est.base.p_WB = {0.0, 0.0, z_m};
+  est.base.v_WB_W = {vx_mps, 0.0, 0.0};
+  est.base.valid = true;
+  est.q_rad.setZero();
+  est.p_WA = {Eigen::Vector3d(0.0, 0.1, 0.06), Eigen::Vector3d(0.0, -0.1, 0.06)};
+  est.valid = true;
+  return est;
+}
+
 struct Footholds {
   Eigen::Vector3d swing, next;
 };
@@ -38,13 +50,7 @@ Footholds plan_with(double expected_phase) {
   for (int k = 1; k * dt < kInSwing + 1e-9; ++k) gait.update(dt, {0.0, 400.0});
   EXPECT_NEAR(gait.state().legs[0].time_in_phase_s, kInSwing, 1e-9);
 
-  EstimatedState est;
-  est.base.p_WB = {0.0, 0.0, 0.75};
-  est.base.v_WB_W = {kV, 0.0, 0.0};
-  est.base.valid = true;
-  est.q_rad.setZero();
-  est.p_WA = {Eigen::Vector3d(0.0, 0.1, 0.06), Eigen::Vector3d(0.0, -0.1, 0.06)};
-  est.valid = true;
+  const EstimatedState est = standing_estimate(0.75, kV);
   PlannerStage planner(model, s);
   planner.reset(est);
   MotionCommand cmd;
@@ -79,12 +85,7 @@ HeightPlan stand_at(double z_m, double max_height_error_m) {
   ControllerSettings s;
   s.max_height_error_m = max_height_error_m;
   gait::GaitScheduler gait(s.gait);
-  EstimatedState est;
-  est.base.p_WB = {0.0, 0.0, z_m};
-  est.base.valid = true;
-  est.q_rad.setZero();
-  est.p_WA = {Eigen::Vector3d(0.0, 0.1, 0.06), Eigen::Vector3d(0.0, -0.1, 0.06)};
-  est.valid = true;
+  const EstimatedState est = standing_estimate(z_m, 0.0);
   PlannerStage planner(model, s);
   planner.reset(est);
   MotionCommand cmd;
