@@ -81,7 +81,8 @@ struct TorqueCommand {
   thoc::FootWrenches f_total = thoc::FootWrenches::Zero();
   /// Joint velocities of each swing leg's reference (rad/s): the swing foot's reference velocity
   /// and yaw rate (W) through the leg's contact Jacobian at the estimate, the base's motion
-  /// taken off; zero on stance legs and where qd_ref_valid is false (leg Jacobian near singular).
+  /// taken off; zero on stance legs and where qd_ref_valid is false (leg Jacobian near singular,
+  /// or swing_flow_reference 0: not computed).
   JointVector qd_ref_rad_s = JointVector::Zero();
   std::array<bool, kNumFeet> qd_ref_valid{};
   bool valid = false;

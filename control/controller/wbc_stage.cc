@@ -61,7 +61,7 @@ void WbcStage::swing_joint_velocities() {
   for (int f = 0; f < kNumFeet; ++f) {
     out_.qd_ref_rad_s.segment<kJointsPerLeg>(kJointsPerLeg * f).setZero();
     out_.qd_ref_valid[f] = false;
-    if (in_.stance[f]) continue;
+    if (in_.stance[f] || !(settings_.swing_flow_reference > 0.0)) continue;  // no consumer: skip the solve
     // [w_z; v_W] of the foot = J_base u_base + J_leg qd_leg (contact_jacobian's rows): the leg's
     // share of the reference twist, solved for the leg's four joints.
     model::contact_jacobian(model_, data_, frame_[f], Jc_);

@@ -38,7 +38,8 @@ class WbcStage {
  private:
   void jacobian_transpose(const thoc::ThocInput& in);
   /// TorqueCommand::qd_ref_rad_s of the legs THOC treats as swinging (in_.stance false), from
-  /// in_.swing and the model at the estimate (after compute_all).
+  /// in_.swing and the model at the estimate (after compute_all); none while
+  /// settings.swing_flow_reference is 0 (the servo's only use of it).
   void swing_joint_velocities();
   /// |det| (m^3: three rows of m/s per rad/s, the yaw row unitless) of a leg's 4 x 4 contact
   /// Jacobian below which swing_joint_velocities counts the leg as singular.

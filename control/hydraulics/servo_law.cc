@@ -17,9 +17,9 @@ HydraulicServoLaw::HydraulicServoLaw(const robot::HydraulicActuatorParams& actua
 ServoOutput HydraulicServoLaw::update(const ServoInput& in, double dt_s) {
   ServoOutput out;
   const double r_m = act_.linkage.moment_arm_m(in.q_rad);
-  if (!std::isfinite(in.tau_des_Nm) || !std::isfinite(in.q_rad) || !std::isfinite(in.qd_rad_s) || !std::isfinite(in.qd_flow_rad_s) ||
-      !std::isfinite(in.p_A_Pa) || !std::isfinite(in.p_B_Pa) || !std::isfinite(dt_s) || dt_s <= 0.0 ||
-      std::abs(r_m) < 1e-4) {
+  if (!std::isfinite(in.tau_des_Nm) || !std::isfinite(in.q_rad) || !std::isfinite(in.qd_rad_s) ||
+      !std::isfinite(in.qd_flow_rad_s) || !std::isfinite(in.p_A_Pa) || !std::isfinite(in.p_B_Pa) ||
+      !std::isfinite(dt_s) || dt_s <= 0.0 || std::abs(r_m) < 1e-4) {
     out.status = ServoStatus::kBadInput;
     return out;
   }

@@ -2,8 +2,8 @@
 // reference with swing_flow_reference): moving the base with the estimate's twist and the swing
 // leg's joints with qd_ref must move the foot at the swing reference's velocity and yaw rate.
 // Checked by central differences of the foot frame's pose (forward kinematics only, not the
-// Jacobian the stage solved with), without a malloc-level allocation; a straight leg gives no
-// reference.
+// Jacobian the stage solved with), without a malloc-level allocation; a straight leg, or the
+// option off (swing_flow_reference 0), gives no reference.
 #include "control/controller/cascade_controller.h"
 #include "control/controller/estimation_stage.h"
 #include "control/controller/model_state.h"
@@ -50,8 +50,10 @@ class WbcSwingVelocity : public ::testing::Test {
     return est;
   }
 
-  SwingRun run(const EstimatedState& est) const {
-    WbcStage wbc(model_, ControllerSettings{});
+  SwingRun run(const EstimatedState& est, double swing_flow_reference = 0.5) const {
+    ControllerSettings settings;
+    settings.swing_flow_reference = swing_flow_reference;
+    WbcStage wbc(model_, settings);
     wbc.reset();
     MpcPlan plan;
     plan.foothold_W = {Eigen::Vector3d(0.35, 0.1, 0.0), Eigen::Vector3d(0.1, -0.15, 0.0)};
@@ -107,6 +109,13 @@ TEST_F(WbcSwingVelocity, JointVelocityReferenceMovesTheFootAtTheSwingReference) 
   const double w_z = dR.angle() * dR.axis().z() / (2.0 * h);
   EXPECT_NEAR((v - r.ref.v_W_des).norm(), 0.0, 1e-5) << v.transpose() << " vs " << r.ref.v_W_des.transpose();
   EXPECT_NEAR(w_z, r.ref.yaw_rate_des_radps, 1e-5);
+}
+
+TEST_F(WbcSwingVelocity, NoReferenceWhileTheServoDoesNotUseIt) {
+  const SwingRun r = run(moving_estimate(0.8), 0.0);
+  ASSERT_FALSE(r.out.stance[0]);
+  EXPECT_FALSE(r.out.qd_ref_valid[0]);
+  EXPECT_TRUE(r.out.qd_ref_rad_s.isZero());
 }
 
 TEST_F(WbcSwingVelocity, StraightLegGivesNoReference) {
