@@ -109,6 +109,8 @@ SUITES["cases_long"] = [("config/scenarios/paper_case_b.yaml", 12.0, "push"),
 SUITES["locomotion"] = SUITES["cases"] + [("tools/tune/scenarios/stop_2p5.yaml", 15.0, "stop"),
                                           ("tools/tune/scenarios/turn_1p5.yaml", 12.0, "walk"),
                                           ("tools/tune/scenarios/push_short_1mps.yaml", 11.5, "push")]
+# The same with downward pushes at three more times (tools/tune/scenarios/push_down_1mps.yaml).
+SUITES["locomotion_down"] = SUITES["locomotion"] + [("tools/tune/scenarios/push_down_1mps.yaml", 11.5, "push")]
 SUITES["push"] = [("config/scenarios/walk_1mps.yaml", 8.0, "walk"), ("config/scenarios/paper_case_b.yaml", 12.0, "push")]
 
 
