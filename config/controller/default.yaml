@@ -294,3 +294,13 @@ contact_force:
   momentum_observer_gain_per_s: 41.54453681959991
   # s, larger or non-positive dt is bad input
   max_dt_s: 0.1
+
+supply_pressure:
+  # NLMS step per servo period of the online supply pressure estimate (servo flow compensation and pressure prediction); 0: the robot config's supply_pressure_Pa
+  gain: 0.002
+  # lowest estimate, as a share of the robot config's supply pressure
+  min_ratio: 0.5
+  # highest estimate, as a share of the robot config's supply pressure (>= min_ratio)
+  max_ratio: 1.1
+  # the estimate replaces the configured pressure once off it by more than this share (until back within half of it); 0: always
+  deadband_ratio: 0.03

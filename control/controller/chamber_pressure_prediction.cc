@@ -10,13 +10,22 @@ namespace strider::controller {
 ChamberPressures predict_chamber_pressures(const robot::HydraulicActuatorParams& a, double p_A_Pa, double p_B_Pa,
                                            double spool, double q_rad, double qd_rad_s, double dt_s,
                                            double max_substep_s) {
+  return predict_chamber_pressures_at_supply(a, a.supply_pressure_Pa, p_A_Pa, p_B_Pa, spool, q_rad, qd_rad_s, dt_s,
+                                   max_substep_s);
+}
+
+ChamberPressures predict_chamber_pressures_at_supply(const robot::HydraulicActuatorParams& a,
+                                                     double supply_pressure_Pa, double p_A_Pa, double p_B_Pa,
+                                                     double spool, double q_rad, double qd_rad_s, double dt_s,
+                                                     double max_substep_s) {
   ChamberPressures p{p_A_Pa, p_B_Pa};
   if (!std::isfinite(p_A_Pa) || !std::isfinite(p_B_Pa) || !std::isfinite(spool) || !std::isfinite(q_rad) ||
-      !std::isfinite(qd_rad_s) || !(dt_s > 0.0) || !(max_substep_s > 0.0))
+      !std::isfinite(qd_rad_s) || !(dt_s > 0.0) || !(max_substep_s > 0.0) || !(supply_pressure_Pa > 0.0) ||
+      !std::isfinite(supply_pressure_Pa))
     return p;
   const double A_A = a.cylinder.area_A_m2(), A_B = a.cylinder.area_B_m2();
   const double K = a.valve.flow_coefficient(), lam = a.valve.laminar_pressure_Pa;
-  const double ps = a.supply_pressure_Pa, pr = a.return_pressure_Pa, beta = a.bulk_modulus_Pa;
+  const double ps = supply_pressure_Pa, pr = a.return_pressure_Pa, beta = a.bulk_modulus_Pa;
   const double C_L = a.leakage_m3_s_Pa;
   // Chamber volumes at the present piston position; the joint moves little in one period.
   const double x_m = std::clamp(a.linkage.piston_position_m(q_rad), 0.0, a.cylinder.stroke_m);

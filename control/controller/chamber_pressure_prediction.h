@@ -26,4 +26,11 @@ ChamberPressures predict_chamber_pressures(const robot::HydraulicActuatorParams&
                                            double p_B_Pa, double spool, double q_rad, double qd_rad_s, double dt_s,
                                            double max_substep_s = 1e-4);
 
+/// The same with the valve fed at supply_pressure_Pa instead of actuator.supply_pressure_Pa (an
+/// estimate of the pump's pressure: supply_pressure_estimator.h); pressures kept in [0, that].
+ChamberPressures predict_chamber_pressures_at_supply(const robot::HydraulicActuatorParams& actuator,
+                                                     double supply_pressure_Pa, double p_A_Pa, double p_B_Pa,
+                                                     double spool, double q_rad, double qd_rad_s, double dt_s,
+                                                     double max_substep_s = 1e-4);
+
 }  // namespace strider::controller

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include "control/controller/posture_integral.h"
+#include "control/controller/supply_pressure_estimator.h"
 #include "control/estimation/contact_force_estimator.h"
 #include "control/estimation/state_estimator.h"
 #include "control/gait/foot_placement.h"
@@ -103,6 +104,10 @@ struct ControllerSettings {
     stance_trust_from_contact_force = false;
     plan_next_while_swinging = true;
     posture_integral.ki_per_s3 = {0.0, 0.0, 2.4930477816820082};
+    // Not searched: docs/controller.md "Supply pressure estimate" (converges in ~1 s; a nominal
+    // pump reads 0.3 % high, inside the deadband, so the servo keeps the configured pressure).
+    supply_pressure.gain = 0.002;
+    supply_pressure.deadband_ratio = 0.03;
   }
 
   LowerLayer lower_layer = LowerLayer::kThoc;
@@ -164,6 +169,11 @@ struct ControllerSettings {
   AnkleMotorSettings ankle;
   estimation::StateEstimatorSettings estimator;
   estimation::ContactForceSettings contact_force;
+  /// Online supply pressure estimate for the servo's flow compensation and pressure prediction
+  /// (supply_pressure_estimator.h); gain 0: the robot config's supply pressure. Why
+  /// (docs/controller.md "Supply pressure estimate"): with the pump 15 % low the flow
+  /// compensation opened the valves for the nominal pressure drop and case A fell at 11 s.
+  SupplyPressureEstimatorSettings supply_pressure;
 };
 
 }  // namespace strider::controller

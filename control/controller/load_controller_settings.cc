@@ -331,6 +331,17 @@ std::vector<Binding> bind(ControllerSettings& s) {
       field("contact_force.momentum_observer_gain_per_s", c.momentum_observer_gain_per_s, closed(0, 1000),
             "1/s, bandwidth of the leg momentum observer (inertia-compensated estimate); 0: quasi-static"),
       field("contact_force.max_dt_s", c.max_dt_s, kPositive, "s, larger or non-positive dt is bad input"),
+
+      field("supply_pressure.gain", s.supply_pressure.gain, closed(0, 1),
+            "NLMS step per servo period of the online supply pressure estimate (servo flow compensation and "
+            "pressure prediction); 0: the robot config's supply_pressure_Pa"),
+      field("supply_pressure.min_ratio", s.supply_pressure.min_ratio, kPositive,
+            "lowest estimate, as a share of the robot config's supply pressure"),
+      field("supply_pressure.max_ratio", s.supply_pressure.max_ratio, kPositive,
+            "highest estimate, as a share of the robot config's supply pressure (>= min_ratio)"),
+      field("supply_pressure.deadband_ratio", s.supply_pressure.deadband_ratio, closed(0, 0.5),
+            "the estimate replaces the configured pressure once off it by more than this share (until back within "
+            "half of it); 0: always"),
   };
 }
 
@@ -422,6 +433,10 @@ void validate_all(const std::string& source, const ControllerSettings& s) {
   validated(source, "estimator.orientation", [&] { estimation::validate(s.estimator.orientation); });
   validated(source, "estimator.base", [&] { estimation::validate(s.estimator.base); });
   validated(source, "contact_force", [&] { estimation::validate(s.contact_force); });
+  if (s.supply_pressure.max_ratio < s.supply_pressure.min_ratio)
+    throw std::runtime_error(source + ": supply_pressure.max_ratio: expected >= supply_pressure.min_ratio (" +
+                             number_text(s.supply_pressure.min_ratio) + "), got " +
+                             number_text(s.supply_pressure.max_ratio));
   // The MPC step is also its period (mpc_settings.h): it must match the servo rate group.
   const double mpc_period_s = s.servo_period_s * s.mpc_divider;
   if (std::abs(mpc_period_s - s.mpc.dt_s) > 1e-9 * mpc_period_s)

@@ -9,7 +9,9 @@
 namespace strider::controller {
 
 ServoStage::ServoStage(const robot::RobotConfig& robot, const ControllerSettings& settings, int command_delay_ticks)
-    : settings_(settings), command_delay_ticks_(command_delay_ticks) {
+    : settings_(settings),
+      command_delay_ticks_(command_delay_ticks),
+      supply_(robot.actuators, settings.supply_pressure) {
   if (command_delay_ticks != 0 && command_delay_ticks != 1)
     throw std::invalid_argument("ServoStage: command_delay_ticks must be 0 or 1, got " +
                                 std::to_string(command_delay_ticks));
@@ -25,13 +27,19 @@ ServoStage::ServoStage(const robot::RobotConfig& robot, const ControllerSettings
 
 void ServoStage::reset() {
   for (auto& s : servo_) s.reset();
+  supply_.reset();
   out_ = ActuatorCommand{};
+  spool_before_.setZero();
   have_prev_ = false;
 }
 
 const ActuatorCommand& ServoStage::update(const TorqueCommand& torque, const SensorFrame& s,
                                           const EstimatedState& est, double dt_s) {
   out_.t_s = s.t_s;
+  // The valves ran on the command of two ticks back over the period just ended with the bus's
+  // one-period hold (out_ is the last tick's, acting from now on), on out_ without it.
+  const double p_s = supply_.update(s, command_delay_ticks_ == 1 ? spool_before_ : out_.spool, dt_s);
+  spool_before_ = out_.spool;
   for (int j = 0; j < kNumJoints; ++j) {
     const double tau = torque.valid ? torque.tau_Nm[j] : 0.0;
     // With a one-period bus delay the new spool acts from the next sample on: close the loop on
@@ -39,8 +47,8 @@ const ActuatorCommand& ServoStage::update(const TorqueCommand& torque, const Sen
     // then) over the period; velocity: the last difference once more; angle: the velocity.
     hydraulics::ServoInput in{tau, s.q_rad[j], s.qd_rad_s[j], s.p_A_Pa[j], s.p_B_Pa[j]};
     if (command_delay_ticks_ == 1) {
-      const ChamberPressures p =
-          predict_chamber_pressures(actuators_[j], in.p_A_Pa, in.p_B_Pa, out_.spool[j], in.q_rad, in.qd_rad_s, dt_s);
+      const ChamberPressures p = predict_chamber_pressures_at_supply(actuators_[j], p_s, in.p_A_Pa, in.p_B_Pa,
+                                                                     out_.spool[j], in.q_rad, in.qd_rad_s, dt_s);
       in.p_A_Pa = p.p_A_Pa;
       in.p_B_Pa = p.p_B_Pa;
       in.q_rad += in.qd_rad_s * dt_s;
@@ -56,6 +64,7 @@ const ActuatorCommand& ServoStage::update(const TorqueCommand& torque, const Sen
     }
     servo_[j].set_friction_compensation(swinging ? settings_.swing_friction_compensation
                                                  : stance_friction_compensation_[j]);
+    servo_[j].set_supply_pressure(p_s);
     const hydraulics::ServoOutput o = servo_[j].update(in, dt_s);
     out_.spool[j] = o.spool;
     out_.tau_des_Nm[j] = tau;

@@ -7,6 +7,7 @@
 
 #include "control/controller/controller_settings.h"
 #include "control/controller/stage_types.h"
+#include "control/controller/supply_pressure_estimator.h"
 #include "control/hydraulics/servo_law.h"
 #include "control/robot/robot_config.h"
 
@@ -34,6 +35,9 @@ class ServoStage {
                                 double dt_s);
 
   const ActuatorCommand& command() const { return out_; }
+  /// The supply pressure the servo laws and the prediction use: settings.supply_pressure's
+  /// estimate, or the robot config's while its gain is 0.
+  double supply_pressure_Pa() const { return supply_.supply_pressure_Pa(); }
   int saturated_count() const { return saturated_; }
 
  private:
@@ -45,6 +49,8 @@ class ServoStage {
   std::array<double, kNumJoints> stance_friction_compensation_{};  ///< per joint, robot servo_law
   bool have_prev_ = false;
   std::vector<hydraulics::HydraulicServoLaw> servo_;       // sized in the constructor
+  SupplyPressureEstimator supply_;
+  JointVector spool_before_ = JointVector::Zero();         ///< the command before out_'s (the bus's hold)
   ActuatorCommand out_;
   int saturated_ = 0;
 };

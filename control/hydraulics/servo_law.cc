@@ -12,7 +12,8 @@ HydraulicServoLaw::HydraulicServoLaw(const robot::HydraulicActuatorParams& actua
       area_A_m2_(actuator.cylinder.area_A_m2()),
       area_B_m2_(actuator.cylinder.area_B_m2()),
       K_(actuator.valve.flow_coefficient()),
-      stall_force_N_(actuator.supply_pressure_Pa * area_A_m2_ - actuator.return_pressure_Pa * area_B_m2_) {}
+      stall_force_N_(actuator.supply_pressure_Pa * area_A_m2_ - actuator.return_pressure_Pa * area_B_m2_),
+      supply_Pa_(actuator.supply_pressure_Pa) {}
 
 ServoOutput HydraulicServoLaw::update(const ServoInput& in, double dt_s) {
   ServoOutput out;
@@ -34,7 +35,7 @@ ServoOutput HydraulicServoLaw::update(const ServoInput& in, double dt_s) {
   // Flow compensation: spool that passes Q_A = A_A xdot into A and Q_B = A_B xdot out of B
   // at the present edge drops (orifice equation inverted), averaged over both chambers; xdot is
   // the piston speed of qd_flow_rad_s (the measured motion, or a swing leg's reference).
-  const double ps = act_.supply_pressure_Pa, pr = act_.return_pressure_Pa;
+  const double ps = supply_Pa_, pr = act_.return_pressure_Pa;
   const double lam = act_.valve.laminar_pressure_Pa;
   const double v_flow_m_s = r_m * in.qd_flow_rad_s;
   const double dpA = v_flow_m_s >= 0.0 ? ps - in.p_A_Pa : in.p_A_Pa - pr;
@@ -54,6 +55,10 @@ ServoOutput HydraulicServoLaw::update(const ServoInput& in, double dt_s) {
   out.spool = std::clamp(cmd, -lim, lim);
   out.status = std::abs(cmd) > lim ? ServoStatus::kSaturated : ServoStatus::kOk;
   return out;
+}
+
+void HydraulicServoLaw::set_supply_pressure(double supply_pressure_Pa) {
+  if (std::isfinite(supply_pressure_Pa) && supply_pressure_Pa > act_.return_pressure_Pa) supply_Pa_ = supply_pressure_Pa;
 }
 
 void HydraulicServoLaw::set_friction_compensation(double fraction) {

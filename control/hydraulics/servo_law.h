@@ -55,6 +55,13 @@ class HydraulicServoLaw {
   /// constructor's gains.friction_compensation until called), clamped to [0, 1]. Real-time safe.
   void set_friction_compensation(double fraction);
 
+  /// Supply pressure the flow compensation inverts the orifice equation at from now on (the
+  /// constructor's actuator.supply_pressure_Pa until called; an estimate of the pump's pressure,
+  /// control/controller/supply_pressure_estimator.h). Non-finite or not above the return
+  /// pressure: ignored. The force-error normaliser stays at the configured pressure. Real-time safe.
+  void set_supply_pressure(double supply_pressure_Pa);
+  double supply_pressure_Pa() const { return supply_Pa_; }
+
   /// Piston force at full opening against a blocked load (p_s A_A - p_r A_B), N: the error normaliser.
   double stall_force_N() const { return stall_force_N_; }
 
@@ -62,6 +69,7 @@ class HydraulicServoLaw {
   robot::HydraulicActuatorParams act_;
   robot::ServoLawParams gains_;
   double area_A_m2_, area_B_m2_, K_, stall_force_N_;
+  double supply_Pa_;  ///< used by the flow compensation
   double integral_ = 0.0;
 };
 

@@ -9,3 +9,5 @@ strider_add_test(NAME test_chamber_pressure_prediction SOURCES test_chamber_pres
   LIBS strider_controller strider_plant_hydraulics LABELS unit plant)
 strider_add_test(NAME test_wbc_landing SOURCES test_wbc_landing.cc LIBS strider_controller LABELS unit gait)
 strider_add_test(NAME test_wbc_swing_velocity SOURCES test_wbc_swing_velocity.cc LIBS strider_controller LABELS unit gait)
+strider_add_test(NAME test_supply_pressure_estimator SOURCES test_supply_pressure_estimator.cc
+  LIBS strider_controller strider_plant_hydraulics LABELS unit plant)

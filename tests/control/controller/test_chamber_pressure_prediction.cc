@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "control/controller/chamber_pressure_prediction.h"
 #include "control/controller/servo_stage.h"
@@ -69,7 +70,11 @@ TEST(ChamberPressurePrediction, KeepsPressuresInRangeAndRejectsBadInput) {
 // (-1: never left the band; the run length if it never settled).
 double blocked_step_settle_s(int joint, double step_Nm, int command_delay_ticks) {
   const robot::RobotConfig& robot = config();
-  ServoStage servo(robot, ControllerSettings{}, command_delay_ticks);
+  // One joint has a plant, the others read zero pressure: the supply pressure estimate (which
+  // needs every joint's real pressures: the test below) is off, the loop runs at the config's.
+  ControllerSettings settings;
+  settings.supply_pressure.gain = 0.0;
+  ServoStage servo(robot, settings, command_delay_ticks);
   plant::HydraulicActuator plant(robot.actuators[joint]);
   TorqueCommand torque;
   torque.valid = true;
@@ -103,6 +108,49 @@ TEST(ServoStage, BlockedJointStepSettlesBehindTheOnePeriodCommandHold) {
     }
     EXPECT_GT(blocked_step_settle_s(j, step, 0), 0.2) << config().actuators[j].joint;
   }
+}
+
+// ServoStage with settings.supply_pressure on, behind the bus's one-period hold, driving all eight
+// joints (moving, torque commands varying) on a pump 15 % low: the estimate it hands the servo
+// laws and the prediction (supply_pressure_Pa()) finds the pump.
+TEST(ServoStage, EstimatesTheSupplyPressureBehindTheOnePeriodCommandHold) {
+  const robot::RobotConfig& robot = config();
+  ControllerSettings settings;
+  settings.supply_pressure.gain = 0.002;
+  ServoStage servo(robot, settings, 1);
+  std::vector<plant::HydraulicActuator> plants;
+  for (int j = 0; j < kNumJoints; ++j) {
+    robot::HydraulicActuatorParams pump_low = robot.actuators[j];
+    pump_low.supply_pressure_Pa *= 0.85;
+    plants.emplace_back(pump_low);
+    plants.back().reset_to_force(0.0);
+  }
+  TorqueCommand torque;
+  torque.valid = true;
+  SensorFrame s;
+  EstimatedState est;
+  const double dt = 1e-3;
+  JointVector held = JointVector::Zero();
+  auto q_at = [](int j, double t) { return (j % 4 == 3 ? 1.0 : 0.1) + 0.2 * std::sin((4.0 + 0.5 * j) * t + j); };
+  for (int i = 0; i < 3000; ++i) {
+    const double t = i * dt;
+    s.t_s = t;
+    for (int j = 0; j < kNumJoints; ++j) {
+      s.q_rad[j] = q_at(j, t);
+      s.qd_rad_s[j] = (q_at(j, t) - q_at(j, t - dt)) / dt;
+      s.p_A_Pa[j] = plants[j].state().p_A_Pa;
+      s.p_B_Pa[j] = plants[j].state().p_B_Pa;
+      torque.tau_Nm[j] = (j % 4 == 3 ? 100.0 : 20.0) * (1.0 + 0.6 * std::sin((9.0 + j) * t));
+    }
+    const JointVector spool = servo.update(torque, s, est, dt).spool;
+    for (int j = 0; j < kNumJoints; ++j)  // the command of the tick before acts (the nodes' hold)
+      plants[j].step(held[j], q_at(j, t), (q_at(j, t + dt) - q_at(j, t)) / dt, dt);
+    held = spool;
+  }
+  const double nominal_Pa = robot.actuators[0].supply_pressure_Pa;
+  EXPECT_NEAR(servo.supply_pressure_Pa(), 0.85 * nominal_Pa, 0.01 * nominal_Pa);  // measured 17.857 MPa
+  ServoStage off(robot, ControllerSettings{}, 1);
+  EXPECT_EQ(off.supply_pressure_Pa(), nominal_Pa);
 }
 
 }  // namespace

@@ -29,13 +29,19 @@ struct LoopResult {
 
 // 1 kHz loop: servo reads the actuator's exact pressures and the joint state, the
 // actuator integrates the next 1 ms. The joint follows q(t) (blocked: constant).
+// pump_scale: the plant's supply pressure over the configured one; servo_supply_Pa: the supply
+// pressure the servo law is told (set_supply_pressure), if any.
 template <class Motion>
 LoopResult run_loop(int joint, double tau_des_Nm, double band_Nm, double duration_s, Motion motion,
-                    std::optional<robot::ServoLawParams> gains_in = std::nullopt) {
+                    std::optional<robot::ServoLawParams> gains_in = std::nullopt, double pump_scale = 1.0,
+                    std::optional<double> servo_supply_Pa = std::nullopt) {
   const robot::ServoLawParams gains = gains_in.value_or(config().servo_law[joint]);
   const auto& act = config().actuators[joint];
   HydraulicServoLaw law(act, gains);
-  plant::HydraulicActuator plant(act);
+  if (servo_supply_Pa) law.set_supply_pressure(*servo_supply_Pa);
+  robot::HydraulicActuatorParams plant_act = act;
+  plant_act.supply_pressure_Pa *= pump_scale;
+  plant::HydraulicActuator plant(plant_act);
   const double dt = 1e-3;
   LoopResult res;
   double tau = 0.0;
@@ -98,6 +104,30 @@ TEST(ServoLaw, MovingKneeTracksTorqueAndFlowAndFrictionCompensationHelp) {
       << no_friction.rms_error_last_half_Nm << " vs " << with.rms_error_last_half_Nm;
   EXPECT_GT(neither.rms_error_last_half_Nm, 2.0 * no_friction.rms_error_last_half_Nm)
       << neither.rms_error_last_half_Nm << " vs " << no_friction.rms_error_last_half_Nm;
+}
+
+// The moving knee above on a pump 15 % low: the flow compensation opened for the configured
+// supply pressure passes too little flow, which the PI loop must make up; told the pump's
+// pressure it tracks as on the nominal pump (measured rms over the second half, zero delay:
+// 0.95 N m nominal, 1.50 on the low pump, 0.94 told; the force-error normaliser keeps the
+// configured pressure, so the PI gains act as tuned).
+TEST(ServoLaw, FlowCompensationAtTheSetSupplyPressure) {
+  auto motion = [](double t) { return std::pair{1.0 + 0.5 * std::sin(6.0 * t), 3.0 * std::cos(6.0 * t)}; };
+  auto gains = config().servo_law[3];
+  gains.flow_compensation = gains.friction_compensation = 1.0;
+  const double p_s = config().actuators[3].supply_pressure_Pa;
+  const auto nominal = run_loop(3, 100.0, 12.0, 1.0, motion, gains);
+  const auto low = run_loop(3, 100.0, 12.0, 1.0, motion, gains, 0.85);
+  const auto told = run_loop(3, 100.0, 12.0, 1.0, motion, gains, 0.85, 0.85 * p_s);
+  EXPECT_GT(low.rms_error_last_half_Nm, 1.4 * nominal.rms_error_last_half_Nm)
+      << low.rms_error_last_half_Nm << " vs " << nominal.rms_error_last_half_Nm;
+  EXPECT_LT(told.rms_error_last_half_Nm, 1.1 * nominal.rms_error_last_half_Nm)
+      << told.rms_error_last_half_Nm << " vs " << nominal.rms_error_last_half_Nm;
+  HydraulicServoLaw law(config().actuators[3], gains);
+  law.set_supply_pressure(std::nan(""));
+  EXPECT_EQ(law.supply_pressure_Pa(), p_s);
+  law.set_supply_pressure(0.1e6);  // not above the return pressure
+  EXPECT_EQ(law.supply_pressure_Pa(), p_s);
 }
 
 TEST(ServoLaw, SaturatesAtSpoolLimit) {

@@ -223,6 +223,20 @@ TEST(HeldOut, CaseAYawSwingAtTwoAndAHalfMetresPerSecond) {
   EXPECT_LT(yaw_max, 0.125) << "|yaw| over 16-20 s";
 }
 
+// Paper case A on a pump 15 % below the robot config's supply pressure: the servo's supply
+// pressure estimate (docs/controller.md "Supply pressure estimate") takes over within ~1 s.
+// Measured on seed 101: no fall, 2.444 m/s over the last 2 s; on the configured pressure the
+// flow compensation fell short with the joint speed and the robot fell at 10.98 s (seeds
+// 101-103: 10.98-11.20 s).
+TEST(HeldOut, CaseAWithTheSupplyPressureFifteenPercentLow) {
+  Scenario sc = load_scenario(test::source_path("config/scenarios/paper_case_a.yaml"));
+  sc.plant.seed = kHeldOutSeed;
+  sc.plant.variation.supply_pressure_scale = 0.85;
+  const SilResult r = run_sil(sc, options());
+  ASSERT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  EXPECT_GT(r.metrics.vx_mean_last2s_mps, 2.35);
+}
+
 // A forward command step (no ramp) from standing to 0.5 m/s at 2 s: no fall, and the mean over
 // 6-8 s within 0.05 m/s of the command: measured 0.508 / 0.512 / 0.512 m/s on seeds 101-103.
 TEST(HeldOut, FollowsAForwardCommandStepOfHalfAMetrePerSecond) {
