@@ -31,6 +31,7 @@ struct LogRecord {
   double thoc_solve_us = 0.0, mpc_solve_us = 0.0;
   std::uint8_t mpc_status = 0;            ///< MpcStatus of the plan in use (0 = ok)
   std::uint8_t thoc_status = 0;           ///< THOC status (0 = ok)
+  double supply_pressure_Pa = 0.0;        ///< the servo's supply pressure in use (its estimate, or the configured one)
 };
 
 }  // namespace strider::daemon

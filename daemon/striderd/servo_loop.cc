@@ -420,6 +420,7 @@ void ServoLoop::push_log(const ThocResult& tr) {
     r.mpc_status = tr.mpc_status;
     r.thoc_status = tr.torque.thoc_status;
   }
+  r.supply_pressure_Pa = servo_.supply_pressure_Pa();
   if (!links_.log.push(r)) log_lost_.fetch_add(1, std::memory_order_relaxed);
 }
 

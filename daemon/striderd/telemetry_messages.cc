@@ -70,6 +70,7 @@ dds::ControllerStateMsg controller_message(const LogRecord& r) {
   m.mpc_status = r.mpc_status;
   m.thoc_status = r.thoc_status;
   m.plan_age_ms = r.plan_age_ms;
+  m.supply_pressure_Pa = r.supply_pressure_Pa;
   return m;
 }
 

@@ -20,6 +20,7 @@ struct ControllerStateMsg {
   std::uint8_t mpc_status = 0;         ///< 0 = ok
   std::uint8_t thoc_status = 0;        ///< 0 = ok
   double plan_age_ms = 0.0;
+  double supply_pressure_Pa = 0.0;     ///< the servo's supply pressure in use (estimate or configured)
 };
 
 }  // namespace strider::dds

@@ -88,8 +88,9 @@ std::vector<std::string> LiveView::render(const std::string& title) const {
     L.push_back(fmt("  %-6s %-6s  %9.1f  %9.1f  %14.1f  %9.1f  %9.1f", feet[f], s.stance[f] ? "stance" : "swing",
                     s.f_c_est_W[4 * f + 3], fz_mpc, fz_tot, s.f_c_est_W[4 * f + 1], s.f_c_est_W[4 * f + 2]));
   }
-  L.push_back(fmt("solve  MPC %6.0f us  THOC %6.0f us   status %u/%u   plan age %5.1f ms", controller_.mpc_solve_us,
-                  controller_.thoc_solve_us, controller_.mpc_status, controller_.thoc_status, controller_.plan_age_ms));
+  L.push_back(fmt("solve  MPC %6.0f us  THOC %6.0f us   status %u/%u   plan age %5.1f ms   supply %5.2f MPa",
+                  controller_.mpc_solve_us, controller_.thoc_solve_us, controller_.mpc_status, controller_.thoc_status,
+                  controller_.plan_age_ms, 1e-6 * controller_.supply_pressure_Pa));
   L.push_back("thread    rate   latency p50/p99/max us   compute p50/p99   overruns");
   if (have_timing_) {
     L.push_back(thread_line("servo", timing_.servo, timing_.window_s));

@@ -147,6 +147,7 @@ std::string to_json(const dds::ControllerStateMsg& m) {
       .integer("mpc_status", m.mpc_status)
       .integer("thoc_status", m.thoc_status)
       .num("plan_age_ms", m.plan_age_ms)
+      .num("supply_pressure_Pa", m.supply_pressure_Pa)
       .str();
 }
 

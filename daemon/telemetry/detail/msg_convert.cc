@@ -73,6 +73,7 @@ void copy_controller(const In& in, Out& out) {
   out.mpc_status = in.mpc_status;
   out.thoc_status = in.thoc_status;
   out.plan_age_ms = in.plan_age_ms;
+  out.supply_pressure_Pa = in.supply_pressure_Pa;
 }
 
 template <class In, class Out>

@@ -123,6 +123,9 @@ TEST_F(TelemetryHil, EveryTopicArrivesWithPlausibleValues) {
     EXPECT_EQ(c.thoc_status, 0);
     EXPECT_GT(c.foothold_W_m[1], c.foothold_W_m[4]);  // left foothold left of the right one (y)
     for (double e : c.task_error) EXPECT_TRUE(std::isfinite(e) && e >= 0.0);
+    // The plant's pump is the robot config's 21 MPa: the servo's estimate stays inside its
+    // deadband and the configured pressure is the one in use.
+    EXPECT_EQ(c.supply_pressure_Pa, 21.0e6) << "t " << c.t_s;
   }
   EXPECT_NEAR(fz_mean, kMassKg * kG, 0.2 * kMassKg * kG);
 
