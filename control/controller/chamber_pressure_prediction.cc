@@ -11,7 +11,7 @@ ChamberPressures predict_chamber_pressures(const robot::HydraulicActuatorParams&
                                            double spool, double q_rad, double qd_rad_s, double dt_s,
                                            double max_substep_s) {
   return predict_chamber_pressures_at_supply(a, a.supply_pressure_Pa, p_A_Pa, p_B_Pa, spool, q_rad, qd_rad_s, dt_s,
-                                   max_substep_s);
+                                             max_substep_s);
 }
 
 ChamberPressures predict_chamber_pressures_at_supply(const robot::HydraulicActuatorParams& a,

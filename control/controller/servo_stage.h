@@ -36,7 +36,7 @@ class ServoStage {
 
   const ActuatorCommand& command() const { return out_; }
   /// The supply pressure the servo laws and the prediction use: settings.supply_pressure's
-  /// estimate, or the robot config's while its gain is 0.
+  /// estimate, or the robot config's (gain 0, or the estimate within its deadband).
   double supply_pressure_Pa() const { return supply_.supply_pressure_Pa(); }
   int saturated_count() const { return saturated_; }
 

@@ -79,10 +79,11 @@ double SupplyPressureEstimator::update(const SensorFrame& s, const JointVector& 
       const double spool = advance_spool(a.valve, spool_in_effect[j], dt_s, spool_[j], spool_rate_1_s_[j]);
       const double qd_mean = (s.q_rad[j] - q_prev_rad_[j]) / dt_s;  // the period's mean velocity
       if (!std::isfinite(qd_mean) || !std::isfinite(s.p_A_Pa[j]) || !std::isfinite(s.p_B_Pa[j])) continue;
-      const ChamberPressures p0 = predict_chamber_pressures_at_supply(a, p_s_Pa_, p_A_prev_Pa_[j], p_B_prev_Pa_[j], spool,
-                                                            q_prev_rad_[j], qd_mean, dt_s);
+      const ChamberPressures p0 = predict_chamber_pressures_at_supply(a, p_s_Pa_, p_A_prev_Pa_[j], p_B_prev_Pa_[j],
+                                                                      spool, q_prev_rad_[j], qd_mean, dt_s);
       const ChamberPressures p1 = predict_chamber_pressures_at_supply(a, p_s_Pa_ + kStep_Pa, p_A_prev_Pa_[j],
-                                                            p_B_prev_Pa_[j], spool, q_prev_rad_[j], qd_mean, dt_s);
+                                                                      p_B_prev_Pa_[j], spool, q_prev_rad_[j], qd_mean,
+                                                                      dt_s);
       // A chamber predicted at a clamp (cavitation at 0, relief at the supply) is out of the
       // equations' range: its residual would be one-sided.
       if (std::min(p0.p_A_Pa, p0.p_B_Pa) <= 0.0 || std::max(p0.p_A_Pa, p0.p_B_Pa) >= p_s_Pa_) continue;

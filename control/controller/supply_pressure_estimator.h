@@ -14,8 +14,8 @@
 //   p_s += gain * sum_j s_j . r_j / (sum_j |s_j|^2 + eps)
 // The valve's spool follows the command through the robot config's spool dynamics (valve
 // bandwidth_Hz, damping_ratio, order), run here on the commands; the prediction takes the
-// spool's mean over the period. A joint whose valve is at null carries no information (s_j = 0)
-// and adds nothing. A mis-modelled valve flow gain or spool lag reads as a supply pressure error
+// spool's mean over the period. A joint whose supply edges are shut carries no information
+// (s_j = 0) and adds nothing. A mis-modelled valve flow gain or spool lag reads as a supply pressure error
 // of the same effect on the flow, which is what the flow compensation needs corrected.
 // Real-time safe after construction.
 #include <array>
