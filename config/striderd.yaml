@@ -61,6 +61,8 @@ safety:
                                  # with the robot YAML's 20 kPa noise on 6.1 kPa steps; docs/safety.md)
   stand_up_s: 0.05               # s, double support after the controller starts (estimator settling), then
                                  # stepping in place: the controller's walk_start_s (docs/controller.md)
+  stand_clear_s: 0.2             # s, every damping fault clear this long before an operator stand leaves damp
+                                 # (a joint resting on its stop flickers across the limit margin; docs/safety.md)
 
 command:
   # Accepted operator range; the paper's cases walk at 1 m/s (tools/scenario allows up to 4 / 2 / 3).

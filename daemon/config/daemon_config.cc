@@ -84,6 +84,7 @@ void read_safety(yaml::MapReader safety, DaemonConfig& c) {
   c.mpc_fail_ticks = safety.integer("mpc_fail_ticks", 0, 100);
   c.thoc_fail_ticks = safety.integer("thoc_fail_ticks", 0, 100);
   c.stand_up_s = safety.number("stand_up_s", 0.0, 10.0, "a duration in [0, 10] s");
+  c.stand_clear_s = safety.optional_number("stand_clear_s", 0.0, 10.0, "a duration in [0, 10] s", c.stand_clear_s);
   c.pressure_margin_Pa = safety.optional_number("pressure_margin_Pa", 0.0, 20e6, "a margin in [0, 20e6] Pa", c.pressure_margin_Pa);
   c.stuck_false_alarm_h =
       safety.optional_number("stuck_false_alarm_h", 1.0, 1e7, "an interval in [1, 1e7] h", c.stuck_false_alarm_h);
@@ -197,6 +198,7 @@ std::string describe(const DaemonConfig& c) {
   line("safety.mpc_fail_ticks", std::to_string(c.mpc_fail_ticks));
   line("safety.thoc_fail_ticks", std::to_string(c.thoc_fail_ticks));
   line("safety.stand_up_s", number_text(c.stand_up_s));
+  line("safety.stand_clear_s", number_text(c.stand_clear_s));
   line("safety.pressure_margin_Pa", number_text(c.pressure_margin_Pa));
   line("safety.stuck_false_alarm_h", number_text(c.stuck_false_alarm_h));
   if (c.inject_mpc_failure_from_s >= 0.0) line("test_hooks.inject_mpc_failure_from_s", number_text(c.inject_mpc_failure_from_s));

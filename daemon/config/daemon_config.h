@@ -55,6 +55,8 @@ struct DaemonConfig {
   double stuck_false_alarm_h = 1000.0;  ///< safety.stuck_false_alarm_h (optional), h: sizes the stuck-pressure check
   double stand_up_s = 0.05;             ///< safety.stand_up_s, s: double support after the controller starts (estimator
                                         ///< settling) before stepping in place: the controller's walk_start_s
+  double stand_clear_s = 0.2;           ///< safety.stand_clear_s (optional), s: every damping fault clear this long before
+                                        ///< an operator stand leaves damp
 
   // test_hooks (optional section; fault tests only, the daemon warns loudly when one is set):
   double inject_mpc_failure_from_s = -1.0;   ///< test_hooks.inject_mpc_failure_from_s: every MPC solve from this daemon time fails

@@ -82,6 +82,7 @@ Daemon::Daemon(const DaemonConfig& config, const DaemonOptions& options)
   ss.stuck_false_alarm_h = config_.stuck_false_alarm_h;
   ss.deadman_s = config_.deadman_s;
   ss.stand_up_s = config_.stand_up_s;
+  ss.stand_clear_s = config_.stand_clear_s;
   ss.start_damped = options_.start_damped;
   ss.state_every = config_.dds_state_decimation;
   servo_ = std::make_unique<ServoLoop>(

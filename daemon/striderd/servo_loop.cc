@@ -35,7 +35,7 @@ ServoLoop::ServoLoop(const model::Model& model, const robot::RobotConfig& robot,
                      drivers::RobotBus& bus, ServoLinks links)
     : robot_(robot), cs_(cs), settings_(settings), bus_(bus), links_(links), estimation_(model, robot, cs),
       servo_(robot, cs), supervisor_(SupervisorSettings{settings.stand_up_s, settings.deadman_s, settings.boot_timeout_s,
-                                                        cs.height_m, settings.start_damped},
+                                                        cs.height_m, settings.start_damped, settings.stand_clear_s},
                                      links.faults),
       pressure_check_(robot, PressureCheckSettings{settings.pressure_margin_Pa, settings.stuck_false_alarm_h,
                                                    pressure_lsb_Pa()}),
@@ -292,8 +292,10 @@ void ServoLoop::cyclic_step() {
   h.nodes_booted = true;
   h.feedback_complete = complete;
   check_health(t, bus_.nodes().data(), h);
-  h.estimator_implausible = running_ && (!est.valid || !(std::abs(est.base.rpy_rad.x()) <= settings_.max_abs_roll_pitch_rad) ||
-                                         !(std::abs(est.base.rpy_rad.y()) <= settings_.max_abs_roll_pitch_rad));
+  // Roll / pitch come from the orientation filter, which runs in every state (NaN: implausible).
+  h.tilt_implausible = !(std::abs(est.base.rpy_rad.x()) <= settings_.max_abs_roll_pitch_rad) ||
+                       !(std::abs(est.base.rpy_rad.y()) <= settings_.max_abs_roll_pitch_rad);
+  h.estimator_implausible = running_ && (!est.valid || h.tilt_implausible);
 
   const SupervisorOutput& out = supervisor_.update(t, h, due_command(t));
   if (out.send_nmt_start && cycle_start - last_nmt_ns_ > kNmtRepeatNs) {

@@ -53,6 +53,7 @@ struct ServoLoopSettings {
   double pressure_margin_Pa = 2.0e6;    ///< chamber pressure beyond [return, supply] by this: a fault
   double stuck_false_alarm_h = 1000.0;  ///< stuck-pressure check sized for this false-alarm interval
   double stand_up_s = 0.05;             ///< supervisor stand-up (estimator settling) before walking
+  double stand_clear_s = 0.2;           ///< an operator stand leaves damp once every damping fault is clear this long
   double deadman_s = 0.5;              ///< walking stops without a fresh operator command for this long
   bool start_damped = false;            ///< nodes up -> damp; standing needs an operator stand (SupervisorSettings)
   double damping_Nm_s_rad = 150.0;      ///< damping law: tau = -D qd through the torque servo

@@ -24,6 +24,7 @@ const char* to_string(FaultCode c) {
     case FaultCode::kSensorStuck: return "sensor_stuck";
     case FaultCode::kPressureImplausible: return "pressure_implausible";
     case FaultCode::kCommandNotFinite: return "command_not_finite";
+    case FaultCode::kStandRefused: return "stand_refused";
     case FaultCode::kNodeRebooted: return "node_rebooted";
   }
   return "unknown";

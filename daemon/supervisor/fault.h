@@ -29,6 +29,7 @@ enum class FaultCode : std::uint16_t {
   kPressureImplausible = 19, ///< a chamber pressure beyond [return, supply] by safety.pressure_margin_Pa
   kCommandNotFinite = 20,    ///< the controller computed a NaN / inf set-point (RobotBus sent 0 instead)
   kNodeRebooted = 21,        ///< a node booted while running (power glitch, plant restart): damp, NMT start sent again
+  kStandRefused = 22,        ///< not a fault: an operator stand refused in damp (a fault not clear long enough, base not upright)
 };
 const char* to_string(FaultCode c);
 

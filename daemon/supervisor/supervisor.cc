@@ -73,6 +73,35 @@ void Supervisor::apply_command(double t_s, const OperatorCommand& c) {
   }
 }
 
+bool Supervisor::take_stand(double t_s, const HealthReport& h) {
+  // Reasons, one bit each: reported once per stand request (an operator's remote repeats it).
+  enum : std::uint8_t { kFaultNotClear = 1, kNotUpright = 2 };
+  const double clear_for_s = t_s - last_damping_fault_s_;
+  std::uint8_t why = 0;
+  char text[128];
+  if (clear_for_s < settings_.stand_clear_s - 1e-9) {
+    why = kFaultNotClear;
+    if (clear_for_s < 1e-9)
+      std::snprintf(text, sizeof text, "stand refused: %s active", to_string(last_damping_fault_));
+    else
+      std::snprintf(text, sizeof text, "stand refused: %s was active %.3f s ago (safety.stand_clear_s %.3f s)",
+                    to_string(last_damping_fault_), clear_for_s, settings_.stand_clear_s);
+  } else if (h.tilt_implausible) {
+    why = kNotUpright;
+    std::snprintf(text, sizeof text,
+                  "stand refused: estimated roll/pitch past safety.max_abs_roll_pitch_rad (base not upright)");
+  }
+  if (why == 0) {
+    refusals_reported_ = 0;
+    return h.feedback_complete;
+  }
+  if ((refusals_reported_ & why) == 0) {
+    refusals_reported_ |= why;
+    event(t_s, FaultCode::kStandRefused, true, -1, text);
+  }
+  return false;
+}
+
 const SupervisorOutput& Supervisor::update(double t_s, const HealthReport& h, const OperatorCommand* cmd) {
   out_.send_nmt_reset = out_.send_nmt_start = out_.reset_controller = false;
   if (cmd) apply_command(t_s, *cmd);
@@ -137,6 +166,15 @@ const SupervisorOutput& Supervisor::update(double t_s, const HealthReport& h, co
       (1u << static_cast<unsigned>(FaultCode::kCommandNotFinite)) | (1u << static_cast<unsigned>(FaultCode::kNodeRebooted)) |
       (1u << static_cast<unsigned>(FaultCode::kNodeEmcy));
   const bool faulted = (out_.active_faults & kDampingFaults) != 0;
+  if (faulted) {
+    last_damping_fault_s_ = t_s;
+    for (unsigned c = 0; c < 32; ++c)
+      if ((out_.active_faults & kDampingFaults) >> c & 1u) {
+        last_damping_fault_ = static_cast<FaultCode>(c);
+        break;
+      }
+  }
+  if (cmd && cmd->mode != controller::Mode::kStand) refusals_reported_ = 0;  // a new request reports again
 
   switch (out_.state) {
     case SupervisorState::kInit:
@@ -181,7 +219,7 @@ const SupervisorOutput& Supervisor::update(double t_s, const HealthReport& h, co
     case SupervisorState::kDamp:
       // Only an explicit stand leaves damping: a remote (or a test runner) that keeps sending
       // walk commands must not restart a robot that a fault has just damped.
-      if (!faulted && cmd && cmd->mode == controller::Mode::kStand && h.feedback_complete) {
+      if (cmd && cmd->mode == controller::Mode::kStand && take_stand(t_s, h)) {
         out_.reset_controller = true;
         enter(SupervisorState::kStandUp, t_s);
       }

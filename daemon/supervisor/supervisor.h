@@ -5,7 +5,9 @@
 //   init -> wait_nodes -> stand_up -> stand <-> walk     (stand = stepping in place at zero velocity)
 //   any controlled state --fault or operator damp--> damp;  any state --operator estop--> estop
 //   (damp and estop both send the damping law to the valves; estop latches)
-//   damp --operator stand (not walk), no fault active--> stand_up;  estop --operator damp--> damp
+//   damp --operator stand (not walk), every fault clear for settings.stand_clear_s, the base
+//          upright--> stand_up (otherwise a kStandRefused event, once per reason and request);
+//   estop --operator damp--> damp
 //   (settings.start_damped: wait_nodes -> damp, so standing up needs an operator stand)
 //
 // Faults are conditions reported each tick in a HealthReport; the supervisor raises a
@@ -31,6 +33,8 @@ struct SupervisorSettings {
   double height_m = 0.75;        ///< commanded base height
   bool start_damped = false;     ///< nodes up -> damp (not stand_up): an operator stand is needed to stand
                                  ///< (striderd's default, --start-damped; --auto-stand clears it: a restart never resumes walking)
+  double stand_clear_s = 0.2;    ///< an operator stand leaves damp only once every damping fault has been clear this long
+                                 ///< (a joint resting against its stop flickers across the limit margin: no stand in a gap)
 };
 
 /// Fault conditions seen by the servo loop this tick (index -1 / false: none).
@@ -44,7 +48,8 @@ struct HealthReport {
   std::uint16_t emcy_error_code = 0; ///< its CiA 301 error code
   std::uint8_t emcy_fault_code = 0;  ///< its strider fault code (docs/can-protocol.md)
   bool imu_stale = false;
-  bool estimator_implausible = false;
+  bool estimator_implausible = false; ///< the running controller's estimate: roll / pitch past the limit, or not valid
+  bool tilt_implausible = false;   ///< estimated |roll| or |pitch| past the limit (or NaN) in any state: a stand precondition
   int joint_past_limit = -1;
   bool mpc_failed = false;
   bool thoc_failed = false;
@@ -94,6 +99,8 @@ class Supervisor {
   void condition(double t_s, FaultCode code, bool on, int source, const char* what);
   void enter(SupervisorState s, double t_s);
   void apply_command(double t_s, const OperatorCommand& c);
+  /// In damp, an operator stand: taken (true), or refused with a kStandRefused event.
+  bool take_stand(double t_s, const HealthReport& h);
 
   SupervisorSettings settings_;
   FaultRing& faults_;
@@ -104,6 +111,9 @@ class Supervisor {
   controller::Mode requested_ = controller::Mode::kStand;  ///< operator's latest mode
   double vx_ = 0.0, vy_ = 0.0, wz_ = 0.0;
   std::uint64_t lost_events_ = 0;
+  double last_damping_fault_s_ = -1e9;  ///< daemon time a damping fault was last active
+  FaultCode last_damping_fault_ = FaultCode::kNone;
+  std::uint8_t refusals_reported_ = 0;  ///< stand refusal reasons reported since the last stand taken or other command
 };
 
 }  // namespace strider::daemon

@@ -58,6 +58,7 @@ TEST(DaemonConfig, ShippedFileLoadsWithTheDocumentedDefaults) {
   EXPECT_EQ(c.mpc_fail_ticks, 5);
   EXPECT_EQ(c.thoc_fail_ticks, 10);
   EXPECT_EQ(c.stand_up_s, 0.05);  // the supervisor's stand-up = the controller's walk_start_s
+  EXPECT_EQ(c.stand_clear_s, 0.2);
   EXPECT_EQ(c.max_vx_mps, 3.0);
   EXPECT_EQ(c.max_vy_mps, 0.6);
   EXPECT_EQ(c.max_wz_radps, 1.0);

@@ -2,6 +2,7 @@
 // taking a controlled state to damping in the same tick, deadman, estop latching.
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 #include "daemon/supervisor/supervisor.h"
@@ -132,6 +133,7 @@ TEST_F(SupervisorTest, EveryFaultDampsInTheSameTick) {
     HealthReport bad = h;
     c.set(bad);
     const SupervisorOutput& o = s.update(tt += 0.001, bad, nullptr);
+    const double t_bad = tt;
     EXPECT_EQ(o.state, SupervisorState::kDamp) << c.name;
     EXPECT_TRUE(o.damping) << c.name;
     EXPECT_FALSE(o.controller_active) << c.name;
@@ -150,11 +152,75 @@ TEST_F(SupervisorTest, EveryFaultDampsInTheSameTick) {
     ASSERT_TRUE(next_fault(e)) << c.name;
     EXPECT_FALSE(e.active) << c.name;
     EXPECT_EQ(s.state(), SupervisorState::kDamp) << c.name;
+    // A stand in the tick after the clear is refused (stand_clear_s 0.2 s), naming the fault;
+    // stand_clear_s after the fault's last active tick it is taken.
     OperatorCommand st;
     st.mode = Mode::kStand;
+    EXPECT_FALSE(s.update(tt += 0.001, h, &st).reset_controller) << c.name;
+    EXPECT_EQ(s.state(), SupervisorState::kDamp) << c.name;
+    ASSERT_TRUE(next_fault(e)) << c.name;
+    EXPECT_EQ(e.code, FaultCode::kStandRefused) << c.name;
+    EXPECT_NE(std::string(e.text).find(std::string(to_string(c.code)) + " was active 0.002 s ago"), std::string::npos)
+        << c.name << ": " << e.text;
+    while (tt < t_bad + 0.2 - 0.0015) EXPECT_FALSE(s.update(tt += 0.001, h, &st).reset_controller) << c.name << " at " << tt;
     EXPECT_TRUE(s.update(tt += 0.001, h, &st).reset_controller) << c.name;
     EXPECT_EQ(s.state(), SupervisorState::kStandUp) << c.name;
+    EXPECT_FALSE(next_fault(e)) << c.name << ": more than one refusal reported for one stand request: " << e.text;
   }
+}
+
+// A joint resting against its stop flickers across the limit margin (on 12 ticks, off 4):
+// an operator's stand stream (100 Hz) never finds a gap to stand up in, and the refusal is
+// reported once. When the flicker stops the stand is taken stand_clear_s after the last clear.
+TEST_F(SupervisorTest, FlickeringFaultRefusesAStandStreamOnceAndStandsWhenClearLongEnough) {
+  to_stand();
+  HealthReport limit = ok();
+  limit.joint_past_limit = 0;
+  tick(limit);
+  ASSERT_EQ(sup.state(), SupervisorState::kDamp);
+  events();
+  const OperatorCommand st = cmd(Mode::kStand);
+  double t_last_fault = 0.0;
+  for (int i = 0; i < 1000; ++i) {
+    const bool on = i % 16 < 12;
+    if (on) t_last_fault = t;
+    EXPECT_FALSE(tick(on ? limit : ok(), i % 10 == 0 ? &st : nullptr).reset_controller) << "stood up in a gap, tick " << i;
+  }
+  int refused = 0;
+  for (const FaultEvent& e : events())
+    if (e.code == FaultCode::kStandRefused) ++refused;
+  EXPECT_EQ(refused, 1);
+  int ticks = 0;
+  while (!tick(ok(), &st).reset_controller && ticks < 1000) ++ticks;
+  EXPECT_EQ(sup.state(), SupervisorState::kStandUp);
+  EXPECT_NEAR(t - 0.001 - t_last_fault, 0.2, 1e-6);
+}
+
+// The base tilted past the roll / pitch limit (a robot lying on the ground): a stand is
+// refused, reported once per request; upright again, it is taken.
+TEST_F(SupervisorTest, StandRefusedWhileTheBaseIsNotUpright) {
+  to_stand();
+  OperatorCommand d = cmd(Mode::kDamp);
+  tick(ok(), &d);
+  ASSERT_EQ(sup.state(), SupervisorState::kDamp);
+  for (int i = 0; i < 300; ++i) tick(ok());
+  events();
+  HealthReport lying = ok();
+  lying.tilt_implausible = true;
+  const OperatorCommand st = cmd(Mode::kStand);
+  for (int i = 0; i < 50; ++i) EXPECT_FALSE(tick(lying, &st).reset_controller);
+  EXPECT_EQ(sup.state(), SupervisorState::kDamp);
+  auto ev = events();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].code, FaultCode::kStandRefused);
+  EXPECT_NE(std::string(ev[0].text).find("not upright"), std::string::npos) << ev[0].text;
+  // A walk command in between ends the request: the next stand is reported again.
+  const OperatorCommand w = cmd(Mode::kWalk, 0.5);
+  tick(lying, &w);
+  tick(lying, &st);
+  EXPECT_EQ(events().size(), 1u);
+  EXPECT_TRUE(tick(ok(), &st).reset_controller);
+  EXPECT_EQ(sup.state(), SupervisorState::kStandUp);
 }
 
 TEST_F(SupervisorTest, WalkCommandsDoNotLeaveDampOnlyStandDoes) {
@@ -234,14 +300,15 @@ TEST_F(SupervisorTest, TxQueueFullIsReportedOnceAndDoesNotDamp) {
 
 TEST_F(SupervisorTest, UpdateDoesNotAllocate) {
   to_stand();
-  OperatorCommand w = cmd(Mode::kWalk, 1.0);
+  OperatorCommand w = cmd(Mode::kWalk, 1.0), st = cmd(Mode::kStand);
   test::AllocationGuard guard;
   for (int i = 0; i < 1000; ++i) {
     HealthReport h = ok();
     h.imu_stale = (i / 100) % 2 == 1;  // faults raised and cleared
     if ((i / 50) % 2 == 1) h.pressure_joint = 1, h.pressure_Pa = 25e6;  // formatted texts too
     if ((i / 70) % 2 == 1) h.silent_node = 2, h.silent_reason = "wrong_dlc";
-    tick(h, i % 10 == 0 ? &w : nullptr);
+    h.tilt_implausible = (i / 130) % 2 == 1;
+    tick(h, i % 10 == 0 ? &w : i % 10 == 5 ? &st : nullptr);  // stands refused (texts formatted) and taken
   }
   EXPECT_EQ(guard.count(), 0u);
 }

@@ -55,8 +55,10 @@ double mean_vx(const std::vector<TruthSample>& truth, double t0, double t1, int*
 // that tick. A new plant on the same buses boots its nodes: the daemon sees boot-ups of nodes
 // that were operational (node_rebooted), starts them again, their feedback returns, and it
 // stays damped although the operator asks for walk. Leaving damping takes an explicit
-// operator stand; on the restarted robot, which has sat down under damping by then, the
-// controller's plausibility checks refuse it at once: damp -> stand_up -> damp.
+// operator stand; on the restarted robot, which has fallen under damping by then, the
+// supervisor refuses it (stand_refused: the base is not upright, or a joint resting on its
+// stop keeps flickering past its limit margin), or, where a stand is taken, the controller's
+// plausibility checks damp it again at once: it never stands.
 TEST(HilRestart, PlantKilledMidWalkDampsAndARestartedPlantNeedsAnOperatorStand) {
   HilOptions o = th::options();
   const Scenario walk = th::fault_walk(kOnset + 1.0);
@@ -105,12 +107,15 @@ TEST(HilRestart, PlantKilledMidWalkDampsAndARestartedPlantNeedsAnOperatorStand) 
   EXPECT_GT(walks_sent, 10) << "the operator did not ask for walk while the plant was away";
   // The operator's commands reach the lockstep daemon when its telemetry thread (normal
   // scheduling, below the lockstep's SCHED_FIFO threads) gets the CPU: waited for, not timed.
-  ASSERT_TRUE(h.wait_until(
-      [&] { return first_after(th::read_fault_log(run), th::code(FaultCode::kStateChange), t_stand, true, "damp -> stand_up"); },
-      kWallBudget))
-      << "the operator's stand was never taken";
+  const auto stand_seen = [&] {
+    const auto l = th::read_fault_log(run);
+    return first_after(l, th::code(FaultCode::kStandRefused), t_stand, true) != nullptr ||
+           first_after(l, th::code(FaultCode::kStateChange), t_stand, true, "damp -> stand_up") != nullptr;
+  };
+  ASSERT_TRUE(h.wait_until(stand_seen, kWallBudget)) << "the operator's stand never reached the supervisor";
+  // Standing for longer than safety.stand_clear_s (0.2 s): a fault's hold has run out.
   ASSERT_TRUE(h.latest_state(s2));
-  ASSERT_TRUE(h.wait_for_daemon_time(s2.t_s + 0.2, kWallBudget));
+  ASSERT_TRUE(h.wait_for_daemon_time(s2.t_s + 0.6, kWallBudget));
   EXPECT_EQ(h.plant().terminate(10.0), 0) << h.plant().log_tail(4);
   EXPECT_EQ(h.daemon().terminate(10.0), 0) << "striderd did not exit cleanly on SIGTERM:\n" << h.daemon().log_tail(8);
 
@@ -131,14 +136,24 @@ TEST(HilRestart, PlantKilledMidWalkDampsAndARestartedPlantNeedsAnOperatorStand) 
   ASSERT_NE(back, nullptr) << "the restarted plant's feedback did not come back";
   const th::FaultLine* boot = first_after(log, th::code(FaultCode::kNodeRebooted), t_restart, true);
   ASSERT_NE(boot, nullptr);
-  ASSERT_GE(states.size(), k + 3) << "expected walk -> damp, then the operator's stand";
+  ASSERT_GE(states.size(), k + 2) << "expected walk -> damp";
   EXPECT_EQ(states[k + 1].text, "walk -> damp");
   EXPECT_NEAR(states[k + 1].t_s, t_silent, 1e-9) << "damping must start in the tick node_silent is detected";
   // Nothing until the operator's stand, through the restart and the walk requests ...
-  EXPECT_GT(states[k + 2].t_s, t_stand - 1e-9) << "left damping before the operator's stand: " << states[k + 2].text;
-  // ... then each stand taken (no fault active) starts the controller, whose estimate of a
-  // robot sitting on the ground is implausible (or a joint is past its limit): back to damp in
-  // the next tick. It never stands or walks again on its own.
+  if (states.size() > k + 2) {
+    EXPECT_GT(states[k + 2].t_s, t_stand - 1e-9) << "left damping before the operator's stand: " << states[k + 2].text;
+  }
+  // ... then the stand is refused while the base is not upright or a damping fault was active
+  // within stand_clear_s (one stand_refused per reason), or taken, and the controller's
+  // plausibility checks (a joint past its limit) damp it in the next tick. It never stands or
+  // walks again.
+  int refusals = 0;
+  for (const auto& l : log)
+    if (l.code == th::code(FaultCode::kStandRefused)) {
+      EXPECT_GE(l.t_s, t_stand - 1e-9);
+      EXPECT_EQ(l.text.rfind("stand refused: ", 0), 0u) << l.text;
+      ++refusals;
+    }
   int stand_ups = 0;
   for (std::size_t i = k + 2; i < states.size(); ++i) {
     if (states[i].text != "damp -> stand_up") {
@@ -157,16 +172,17 @@ TEST(HilRestart, PlantKilledMidWalkDampsAndARestartedPlantNeedsAnOperatorStand) 
     EXPECT_TRUE(cause) << "stand_up -> damp at " << states[i + 1].t_s << " without estimator_implausible or joint_limit";
     ++i;
   }
-  EXPECT_GE(stand_ups, 1) << "the operator's stand was never taken";
+  EXPECT_GE(stand_ups + refusals, 1) << "the operator's stand was neither taken nor refused";
   // Ground truth of the second plant: the damped robot sat down and stayed down.
   const std::vector<TruthSample> second = read_truth_csv(h.dir("second") + "/truth.csv");
   ASSERT_FALSE(second.empty());
   EXPECT_GT(second.back().t_s, 1.2);
   EXPECT_LT(second.back().p_WB.z(), 0.4);
   std::printf("plant killed at %.3f s: node_silent %.3f s, damp %.3f s; restarted plant's boot-up seen at %.3f s, "
-              "feedback back at %.3f s; operator stand from %.3f s: %d stand-ups, each damped again; base height at the "
-              "end %.2f m\n",
-              kOnset, t_silent, states[k + 1].t_s, boot->t_s, back->t_s, t_stand, stand_ups, second.back().p_WB.z());
+              "feedback back at %.3f s; operator stand from %.3f s: %d refusals, %d stand-ups, each damped again; base "
+              "height at the end %.2f m\n",
+              kOnset, t_silent, states[k + 1].t_s, boot->t_s, back->t_s, t_stand, refusals, stand_ups,
+              second.back().p_WB.z());
 }
 
 // The daemon is killed mid-walk (SIGKILL) while the plant runs (in lockstep the plant's clock
