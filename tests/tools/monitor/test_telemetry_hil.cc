@@ -137,7 +137,12 @@ TEST_F(TelemetryHil, EveryTopicArrivesWithPlausibleValues) {
   EXPECT_NEAR(static_cast<double>(tm.mpc.cycles) / static_cast<double>(tm.servo.cycles), 0.1, 0.03);
   EXPECT_GT(tm.servo.compute_us.p50_us, 0.0);
   EXPECT_GE(tm.servo.compute_us.p99_us, tm.servo.compute_us.p50_us);
-  EXPECT_EQ(tm.servo.compute_us.count, tm.servo.cycles);
+  // Every cycle is timed. The two counters are read one after the other while the servo thread
+  // runs (it records the compute time, then counts the cycle): a tick can fall in between (seen
+  // once in 8 runs under load: count 5398, cycles 5397), more if the telemetry thread is
+  // preempted there.
+  EXPECT_NEAR(static_cast<double>(tm.servo.compute_us.count), static_cast<double>(tm.servo.cycles),
+              2.0 + 0.01 * static_cast<double>(tm.servo.cycles));
   EXPECT_GT(tm.window_s, 0.5);
   EXPECT_GT(tm.servo.compute_window_us.count, 0u);
   EXPECT_LT(tm.servo.compute_window_us.count, tm.servo.compute_us.count);
