@@ -78,6 +78,7 @@ struct TorqueCommand {
   std::uint8_t thoc_status = 0;
   double solve_time_us = 0.0;
   std::array<double, thoc::kNumLevels> level_residual{};
+  double yaw_residual = 0.0;  ///< THOC's base yaw row (between the swing foot and min torque), rad/s^2
   thoc::FootWrenches f_total = thoc::FootWrenches::Zero();
   /// Joint velocities of each swing leg's reference (rad/s): the swing foot's reference velocity
   /// and yaw rate (W) through the leg's contact Jacobian at the estimate, the base's motion

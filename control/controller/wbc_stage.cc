@@ -164,6 +164,7 @@ const TorqueCommand& WbcStage::update(const EstimatedState& est, const MpcPlan& 
     out_.thoc_status = static_cast<std::uint8_t>(t.status);
     out_.solve_time_us = t.solve_time_us;
     out_.level_residual = t.level_residual;
+    out_.yaw_residual = t.yaw_residual;
     if (t.status == thoc::ThocStatus::kOk) {
       out_.tau_Nm = t.tau_Nm;
       out_.f_total = t.f_total;

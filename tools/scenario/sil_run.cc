@@ -189,6 +189,7 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
       row.p_WA = est.p_WA;
       row.foothold_W = ctrl.plan().foothold_W;
       row.thoc_level_residual = ctrl.torque().level_residual;
+      row.thoc_yaw_residual = ctrl.torque().yaw_residual;
       for (int f = 0; f < 2; ++f) row.swing_des_W[f] = ctrl.wbc().swing_target(f);
       samples.push_back(row.truth);
       res.log.push_back(row);
@@ -306,7 +307,8 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
   joint_columns("qd", ",");
   joint_columns("spool", ",");
   joint_columns("taut", ",");
-  joint_columns("qt", "\n");
+  joint_columns("qt", ",");
+  out << "res_yaw\n";
   char buf[64];
   auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, "%.6g,", v);
@@ -353,7 +355,8 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
         std::snprintf(buf, sizeof buf, ",%.6g", v);
         out << buf;
       }
-    out << '\n';
+    std::snprintf(buf, sizeof buf, ",%.6g\n", r.thoc_yaw_residual);
+    out << buf;
   }
   if (!out) throw std::runtime_error(path + ": write failed");
 }

@@ -37,6 +37,7 @@ struct LogRow {
   std::array<Eigen::Vector3d, 2> p_WA{};               ///< contact (ankle) points from kinematics, W
   std::array<Eigen::Vector3d, 2> foothold_W{};         ///< planner's foothold targets, W
   std::array<double, 6> thoc_level_residual{};         ///< ||A_i X - b_i|| per THOC level (eq. 31a)
+  double thoc_yaw_residual = 0.0;                       ///< THOC's base yaw row, rad/s^2 (below the swing foot)
   std::array<Eigen::Vector3d, 2> swing_des_W{};        ///< swing trajectory point (eq. 18), W
   std::array<Eigen::Vector3d, 2> v_kin_W{};            ///< base velocity from each leg's kinematics, W
   std::array<double, 2> fz_toe_true_N{}, fz_heel_true_N{};  ///< ground truth normal force at toe / heel

@@ -140,6 +140,18 @@ TEST(ClosedLoop, LogCarriesThePlantsActuatorTorque) {
     EXPECT_GT(q_max - q_min, 0.04) << "joint " << j << ": the truth angle hardly moves";
     EXPECT_LT(drift, 0.01) << "joint " << j << ": qt_ is not the integral of qd_";
   }
+  // THOC's base yaw row (res_yaw, below the swing foot): in steady walking at 1 m/s it is nearly
+  // met, though not exactly (measured, this run: mean 2.3 rad/s^2, peaks 20 at the steps; a
+  // 86 N s lateral push at 1 m/s takes it to a mean of 39 over the push).
+  double yaw_sum = 0.0, yaw_max = 0.0;
+  for (const LogRow& row : r.log) {
+    ASSERT_TRUE(std::isfinite(row.thoc_yaw_residual) && row.thoc_yaw_residual >= 0.0);
+    yaw_sum += row.thoc_yaw_residual;
+    yaw_max = std::max(yaw_max, row.thoc_yaw_residual);
+  }
+  EXPECT_LT(yaw_sum / n, 10.0);
+  EXPECT_GT(yaw_max, 1.0) << "res_yaw is not wired to THOC's yaw row";
+  std::printf("THOC yaw row residual: mean %.2f, max %.2f rad/s^2\n", yaw_sum / n, yaw_max);
 }
 
 TEST(ClosedLoop, WalksAtOneMetrePerSecondHydraulicKalmanFilter) {
