@@ -27,6 +27,7 @@ struct LogRecord {
   std::array<double, 6> p_WA{};           ///< contact points, W (l xyz, r xyz)
   std::array<double, 6> foothold_W{};
   std::array<double, 6> thoc_level_residual{};
+  double thoc_yaw_residual = 0.0;         ///< THOC's base yaw row (below the swing foot), rad/s^2
   double plan_age_ms = 0.0;
   double thoc_solve_us = 0.0, mpc_solve_us = 0.0;
   std::uint8_t mpc_status = 0;            ///< MpcStatus of the plan in use (0 = ok)

@@ -416,6 +416,7 @@ void ServoLoop::push_log(const ThocResult& tr) {
   }
   if (cur) {
     for (int i = 0; i < 6; ++i) r.thoc_level_residual[i] = tr.torque.level_residual[i];
+    r.thoc_yaw_residual = tr.torque.yaw_residual;
     r.plan_age_ms = tr.plan_age_ms;
     r.thoc_solve_us = tr.torque.solve_time_us;
     r.mpc_solve_us = tr.mpc_solve_us;

@@ -61,7 +61,8 @@ TelemetryLoop::TelemetryLoop(Daemon& d) : d_(d) {
                "tau_0,tau_1,tau_2,tau_3,tau_4,tau_5,tau_6,tau_7,taum_0,taum_1,taum_2,taum_3,taum_4,taum_5,taum_6,taum_7,"
                "spool_0,spool_1,spool_2,spool_3,spool_4,spool_5,spool_6,spool_7,stance_l,stance_r,fz_est_l_N,fz_est_r_N,"
                "ankle_x_l,ankle_y_l,ankle_z_l,ankle_x_r,ankle_y_r,ankle_z_r,hold_x_l,hold_y_l,hold_z_l,hold_x_r,hold_y_r,"
-               "hold_z_r,res_l1,res_l2,res_l3,res_l4,res_l5,res_l6,plan_age_ms,thoc_solve_us,mpc_solve_us,supply_pressure_Pa\n",
+               "hold_z_r,res_l1,res_l2,res_l3,res_l4,res_l5,res_l6,plan_age_ms,thoc_solve_us,mpc_solve_us,supply_pressure_Pa,"
+               "res_yaw\n",
                csv_);
   }
 }
@@ -231,6 +232,7 @@ void TelemetryLoop::write_log_row(const LogRecord& r) {
   put(&r.thoc_solve_us, 1);
   put(&r.mpc_solve_us, 1);
   put(&r.supply_pressure_Pa, 1);
+  put(&r.thoc_yaw_residual, 1);
   std::fputc('\n', f);
 }
 

@@ -319,7 +319,8 @@ HilResult run_hil(const Scenario& sc, const HilOptions& opt) {
     const int t = col("t_s"), vx = col("vx_est_mps"), z = col("z_est_m"), roll = col("roll_est_rad"),
               mpc = col("mpc_tz_l"), tot = col("tot_tz_l"), tau = col("tau_0"), taum = col("taum_0"),
               spool = col("spool_0"), st = col("stance_l"), fz = col("fz_est_l_N"), ank = col("ankle_x_l"),
-              hold = col("hold_x_l"), res_l = col("res_l1"), thoc_us = col("thoc_solve_us"), mpc_us = col("mpc_solve_us");
+              hold = col("hold_x_l"), res_l = col("res_l1"), thoc_us = col("thoc_solve_us"), mpc_us = col("mpc_solve_us"),
+              res_yaw = col("res_yaw");
     std::size_t j = 0;
     for (const auto& r : d.rows) {
       // The truth row nearest in time (truth at 500 Hz on odd milliseconds, the daemon's rows
@@ -347,6 +348,7 @@ HilResult run_hil(const Scenario& sc, const HilOptions& opt) {
         }
       }
       for (int i = 0; i < 6; ++i) row.thoc_level_residual[i] = r[res_l + i];
+      row.thoc_yaw_residual = r[res_yaw];
       if (r[thoc_us] > 0.0) res.run.timing.thoc_solve_us.push_back(r[thoc_us]);
       if (r[mpc_us] > 0.0) res.run.timing.mpc_solve_us.push_back(r[mpc_us]);
       res.run.log.push_back(row);
