@@ -171,6 +171,8 @@ thoc:
   kp_swing: [581.5525477484925, 581.5525477484925, 145.38813693712314, 193.85084924949751]
   # 1/s, swing foot [x, y, z, yaw] damping (eq. 26); section 6: 0.5 diag(1, 1, 1, 7), stiffer here
   kd_swing: [57.852837603018635, 57.852837603018635, 28.926418801509318, 33.40135136348651]
+  # swing foot yaw row in the base yaw level (below the swing foot's x, y, z) instead of the swing foot level
+  swing_yaw_with_base_yaw: false
   # friction coefficient of the contact limits (eq. 31d, as eq. 14)
   mu: 0.44921488432290074
   # |f_x| <= scale mu f_z in eq. 31d, as mpc.fore_aft_mu_scale

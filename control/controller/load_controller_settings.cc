@@ -240,6 +240,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "1/s^2, swing foot [x, y, z, yaw] stiffness (eq. 26); section 6: 5 diag(1, 1, 1, 7), stiffer here"),
       field("thoc.kd_swing", t.kd_swing, kNonNegative,
             "1/s, swing foot [x, y, z, yaw] damping (eq. 26); section 6: 0.5 diag(1, 1, 1, 7), stiffer here"),
+      field("thoc.swing_yaw_with_base_yaw", t.swing_yaw_with_base_yaw,
+            "swing foot yaw row in the base yaw level (below the swing foot's x, y, z) instead of the swing foot level"),
       field("thoc.mu", t.mu, open_closed(0.0, 2.0), "friction coefficient of the contact limits (eq. 31d, as eq. 14)"),
       field("thoc.fore_aft_mu_scale", t.fore_aft_mu_scale, kPositive, "|f_x| <= scale mu f_z in eq. 31d, as mpc.fore_aft_mu_scale"),
       field("thoc.fz_min_N", t.fz_min_N, kNonNegative, "N, normal force lower bound on f_mpc + delta_f (eq. 31d)"),

@@ -115,8 +115,11 @@ const ThocOutput& Thoc::update(const model::Data& data, const ThocInput& in) {
   // Level 3 holds roll, pitch and height; the base yaw row gets its own level
   // below the swing foot (docs/thoc.md: the strip foot's yaw-moment cone, eq.
   // 14c, is small, and a yaw task above the swing foot freezes the swing leg).
+  // settings.swing_yaw_with_base_yaw moves each swing foot's yaw row into the base yaw level.
+  const int swing_rows = s.swing_yaw_with_base_yaw ? kWrenchDim - 1 : kWrenchDim;
+  const int yaw_rows = s.swing_yaw_with_base_yaw ? 1 + n_swing : 1;
   std::array<int, kSolverLevels> rows_full = {6 + kWrenchDim * n_swing, kWrenchDim * n_stance, 3,
-                                              kWrenchDim * n_swing, 1, na, nf};
+                                              swing_rows * n_swing, yaw_rows, na, nf};
   std::array<int, kSolverLevels> rows{};
   std::array<int, kSolverLevels> paper_level{};  // solver level -> index into rows_full
   int L = 0;
@@ -187,7 +190,9 @@ const ThocOutput& Thoc::update(const model::Data& data, const ThocInput& in) {
     yaw_row_target = wdot_cmd.z();
     out.task_error_base << e_H, ez;
   }
-  // Level 4 (eq. 26-27): swing foot [x, y, z, yaw] of the contact point.
+  // Level 4 (eq. 26-27): swing foot [x, y, z, yaw] of the contact point (its yaw row kept for
+  // the base yaw level with settings.swing_yaw_with_base_yaw).
+  std::array<double, kNumFeet> swing_yaw_b{};
   if (n_swing > 0) {
     qp::HqpLevel& l = I.hqp.level(lv++);
     l.A.setZero();
@@ -208,11 +213,19 @@ const ThocOutput& Thoc::update(const model::Data& data, const ThocInput& in) {
       // kp_swing / kd_swing are ordered [x, y, z, yaw]; the rows here are [yaw, x, y, z].
       const Eigen::Vector4d kp(s.kp_swing[3], s.kp_swing[0], s.kp_swing[1], s.kp_swing[2]);
       const Eigen::Vector4d kd(s.kd_swing[3], s.kd_swing[0], s.kd_swing[1], s.kd_swing[2]);
-      l.A.block(r, 0, kWrenchDim, nv) = J;
-      l.b.segment<kWrenchDim>(r) = a_ff + kp.cwiseProduct(e) + kd.cwiseProduct(ed) -
-                                   I.Jdot_u_c.segment<kWrenchDim>(kWrenchDim * f);
+      const Eigen::Vector4d b = a_ff + kp.cwiseProduct(e) + kd.cwiseProduct(ed) -
+                                I.Jdot_u_c.segment<kWrenchDim>(kWrenchDim * f);
+      if (s.swing_yaw_with_base_yaw) {
+        l.A.block(r, 0, kWrenchDim - 1, nv) = J.bottomRows<kWrenchDim - 1>();
+        l.b.segment<kWrenchDim - 1>(r) = b.tail<kWrenchDim - 1>();
+        swing_yaw_b[f] = b[0];
+        r += kWrenchDim - 1;
+      } else {
+        l.A.block(r, 0, kWrenchDim, nv) = J;
+        l.b.segment<kWrenchDim>(r) = b;
+        r += kWrenchDim;
+      }
       out.task_error_swing[f] << e[1], e[2], e[3], e[0];
-      r += kWrenchDim;
     }
   }
   // Base yaw (the third row of eq. 24-25), below the swing foot.
@@ -221,6 +234,15 @@ const ThocOutput& Thoc::update(const model::Data& data, const ThocInput& in) {
     l.A.setZero();
     l.A(0, 2) = 1.0;  // world z angular acceleration of the base
     l.b[0] = yaw_row_target;
+    if (s.swing_yaw_with_base_yaw) {
+      int r = 1;
+      for (int f = 0; f < kNumFeet; ++f) {
+        if (in.stance[f]) continue;
+        l.A.block(r, 0, 1, nv) = I.Jc.row(kWrenchDim * f);  // the swing foot's yaw row [w_z]
+        l.b[r] = swing_yaw_b[f];
+        ++r;
+      }
+    }
   }
   // Level 5 (eq. 29): minimum joint torque, tau(X) = 0.
   {

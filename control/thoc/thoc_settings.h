@@ -17,6 +17,11 @@ struct ThocSettings {
   /// 0.5 diag(1,1,1,7) (too soft for our leg, see docs/thoc.md), default stiffer.
   Eigen::Vector4d kp_swing{900.0, 900.0, 900.0, 300.0};  ///< 1/s^2
   Eigen::Vector4d kd_swing{60.0, 60.0, 60.0, 30.0};      ///< 1/s
+  /// false: the swing foot's yaw row is part of the swing-foot level (eq. 26-27, above the base
+  /// yaw). true: it joins the base yaw row's level instead, so the swing hip yaw may trade foot
+  /// yaw for base yaw (the swing leg as a reaction wheel: in single support the stance foot's yaw
+  /// moment, eq. 14c, is the base's only other yaw authority). docs/controller.md, session 15.
+  bool swing_yaw_with_base_yaw = false;
 
   /// Contact wrench limits on f_mpc + delta_f (eq. 31d, same cone as eq. 14).
   double mu = 0.6;

@@ -242,5 +242,56 @@ TEST_F(ThocTest, SingleStanceSwingTaskIsAchievable) {
   const Eigen::Vector3d a_cmd = thoc.settings().kp_swing.head<3>().cwiseProduct(Eigen::Vector3d(0.05, 0.0, 0.03));
   EXPECT_LT((a_foot - a_cmd).norm(), 1e-6 * a_cmd.norm()) << a_foot.transpose() << " vs " << a_cmd.transpose();
 }
+// settings.swing_yaw_with_base_yaw: the swing foot's yaw row leaves the swing level for the
+// base yaw level. A base yaw error of 1.5 rad in single support asks more yaw moment than
+// the stance foot's cone (eq. 14c) gives: by default the swing foot's yaw is met exactly and the
+// base yaw is not; with the option the two rows are solved together (the swing hip yaw as a
+// reaction wheel), so their joint residual is no larger (the level above lost a row: a larger
+// null space) and the base yaw gets closer. Levels 1-3 and the swing foot's x, y, z are met in
+// both. Independent check: the task accelerations from udot and the model's contact Jacobian.
+TEST_F(ThocTest, SwingYawWithBaseYawTradesSwingFootYawForBaseYaw) {
+  Eigen::VectorXd q, u;
+  standing_state(model, rng, q, u, 0.0);
+  model::compute_all(model, data, q, u);
+  ThocInput in = input({false, true});
+  const double yaw_err = 1.5;
+  in.base.R_WB_des = Eigen::AngleAxisd(yaw_err, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const int foot = model.frame_id("l_ankle_pitch");
+  Eigen::MatrixXd J(4, model.nv);
+  model::contact_jacobian(model, data, foot, J);
+  const Eigen::Vector4d jdot_u = model::contact_jdot_u(model, data, foot);
+  const Eigen::Isometry3d X = model::frame_pose(model, data, foot);
+  const double foot_yaw = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
+  struct Result {
+    double base_err, swing_err, reported;
+  };
+  Result r[2];
+  for (int k = 0; k < 2; ++k) {
+    ThocSettings s;
+    s.swing_yaw_with_base_yaw = k == 1;
+    Thoc t(model, s);
+    const ThocOutput& out = t.update(data, in);
+    ASSERT_EQ(out.status, ThocStatus::kOk) << "option " << k << " failed level " << out.failed_level;
+    EXPECT_LT(out.level_residual[2], 1e-6) << "option " << k;  // roll, pitch, height
+    const Eigen::Vector4d a = J * out.udot + jdot_u;                // [yaw, x, y, z] of the swing foot
+    const Eigen::Vector3d a_cmd = s.kp_swing.head<3>().cwiseProduct(in.swing[0].p_W_des - X.translation());
+    EXPECT_LT((a.tail<3>() - a_cmd).norm(), 1e-6 * a_cmd.norm()) << "option " << k;
+    const double base_target = s.kp_posture.z() * yaw_err, swing_target = s.kp_swing[3] * (0.0 - foot_yaw);
+    r[k] = {out.udot[2] - base_target, a[0] - swing_target, out.yaw_residual};
+  }
+  EXPECT_LT(std::abs(r[0].swing_err), 1e-6);   // default: the swing foot's yaw met exactly ...
+  EXPECT_GT(std::abs(r[0].base_err), 1.0);     // ... the base yaw not (the cone binds)
+  EXPECT_NEAR(r[0].reported, std::abs(r[0].base_err), 1e-6);
+  const double joint_on = std::hypot(r[1].base_err, r[1].swing_err);
+  EXPECT_NEAR(r[1].reported, joint_on, 1e-6);  // the level's residual covers both rows
+  EXPECT_LE(joint_on, std::hypot(r[0].base_err, r[0].swing_err) + 1e-9);
+  // Measured: 31.00 -> 30.65 rad/s^2 for 3.3 rad/s^2 of swing foot yaw (the leg's yaw inertia
+  // is small beside the base's: a weak lever at rest; in walking it is the swing leg's own yaw
+  // reaction that the base no longer has to absorb, docs/controller.md).
+  EXPECT_LT(std::abs(r[1].base_err), std::abs(r[0].base_err) - 0.1);
+  EXPECT_GT(std::abs(r[1].swing_err), 0.1);
+  std::printf("base yaw accel error %.2f -> %.2f rad/s^2, swing foot yaw %.2e -> %.2f rad/s^2\n", r[0].base_err,
+              r[1].base_err, r[0].swing_err, r[1].swing_err);
+}
 }  // namespace
 }  // namespace strider::thoc
