@@ -1,5 +1,6 @@
 #include "daemon/supervisor/supervisor.h"
 
+#include <bit>
 #include <cstdio>
 #include <cstring>
 
@@ -168,11 +169,7 @@ const SupervisorOutput& Supervisor::update(double t_s, const HealthReport& h, co
   const bool faulted = (out_.active_faults & kDampingFaults) != 0;
   if (faulted) {
     last_damping_fault_s_ = t_s;
-    for (unsigned c = 0; c < 32; ++c)
-      if ((out_.active_faults & kDampingFaults) >> c & 1u) {
-        last_damping_fault_ = static_cast<FaultCode>(c);
-        break;
-      }
+    last_damping_fault_ = static_cast<FaultCode>(std::countr_zero(out_.active_faults & kDampingFaults));  // lowest code
   }
   if (cmd && cmd->mode != controller::Mode::kStand) refusals_reported_ = 0;  // a new request reports again
 
