@@ -32,6 +32,8 @@ subtract_seal_friction: false
 swing_friction_compensation: 0
 # share of a swing joint's flow-compensation velocity taken from the swing reference (the rest: measured); 0: measured only
 swing_flow_reference: 0
+# s, a swing foot's yaw target leads the desired heading by the desired yaw rate times this; 0: the present desired heading
+swing_yaw_lead_s: 0
 # leg odometry: the foot rolls on its sole about its long axis, the ankle moving at w_roll x sole_height_m; false: ankle at rest in stance
 rolling_foot_odometry: true
 # plan eq. 17 for the stance leg during the other's swing, so its swing starts toward a foothold

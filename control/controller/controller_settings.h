@@ -148,6 +148,10 @@ struct ControllerSettings {
   /// (docs/controller.md "Swing tracking"): under the force loop alone the swing foot lagged its
   /// reference by 12-30 ms and dove onto the ground at ~1 m/s to catch up.
   double swing_flow_reference = 0.0;
+  /// s, >= 0: a swing foot's yaw target leads the desired heading by the desired yaw rate times
+  /// this (psi_des + w_des lead), so that in a turn the foot lands turned toward where the heading
+  /// will be during its stance instead of where it is; 0: the present desired heading (eq. 26).
+  double swing_yaw_lead_s = 0.0;
   /// Leg odometry with the foot rolling on its sole about its long axis (the ankle moves at
   /// w_roll x sole_height_m over the contact line); false: the ankle is at rest in stance
   bool rolling_foot_odometry = true;

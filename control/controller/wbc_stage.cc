@@ -103,7 +103,8 @@ const TorqueCommand& WbcStage::update(const EstimatedState& est, const MpcPlan& 
     in_.swing[f].p_W_des = sp.p_W;
     in_.swing[f].v_W_des = sp.v_W;
     in_.swing[f].a_W_des = sp.a_W;
-    in_.swing[f].yaw_des_rad = plan.yaw_des_rad;
+    // The heading swing_yaw_lead_s ahead at the desired yaw rate (0: the present one).
+    in_.swing[f].yaw_des_rad = plan.yaw_des_rad + settings_.swing_yaw_lead_s * plan.base.w_WB_W_des.z();
     in_.swing[f].yaw_rate_des_radps = plan.base.w_WB_W_des.z();
   };
   constexpr std::uint8_t kTouchdownBits = gait::kEventTouchdown | gait::kEventTouchdownEarly | gait::kEventTouchdownLate;

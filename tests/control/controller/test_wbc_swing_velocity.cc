@@ -3,7 +3,8 @@
 // leg's joints with qd_ref must move the foot at the swing reference's velocity and yaw rate.
 // Checked by central differences of the foot frame's pose (forward kinematics only, not the
 // Jacobian the stage solved with), without a malloc-level allocation; a straight leg, or the
-// option off (swing_flow_reference 0), gives no reference.
+// option off (swing_flow_reference 0), gives no reference. Also the swing foot's yaw target
+// with swing_yaw_lead_s.
 #include "control/controller/cascade_controller.h"
 #include "control/controller/estimation_stage.h"
 #include "control/controller/model_state.h"
@@ -23,6 +24,7 @@ namespace {
 struct SwingRun {
   TorqueCommand out;
   thoc::SwingReference ref;
+  Eigen::VectorXd udot;  ///< THOC's generalised accelerations
   std::size_t allocations = 0;  ///< malloc-level, in the last update (mid-swing)
 };
 
@@ -53,6 +55,10 @@ class WbcSwingVelocity : public ::testing::Test {
   SwingRun run(const EstimatedState& est, double swing_flow_reference = 0.5) const {
     ControllerSettings settings;
     settings.swing_flow_reference = swing_flow_reference;
+    return run(est, settings);
+  }
+
+  SwingRun run(const EstimatedState& est, const ControllerSettings& settings) const {
     WbcStage wbc(model_, settings);
     wbc.reset();
     MpcPlan plan;
@@ -72,6 +78,7 @@ class WbcSwingVelocity : public ::testing::Test {
     r.out = wbc.command();
     EXPECT_EQ(wbc.gait().state().swing_leg, 0);
     r.ref = wbc.thoc_input().swing[0];
+    r.udot = wbc.thoc_output().udot;
     return r;
   }
 
@@ -125,6 +132,33 @@ TEST_F(WbcSwingVelocity, StraightLegGivesNoReference) {
   ASSERT_FALSE(r.out.stance[0]);
   EXPECT_FALSE(r.out.qd_ref_valid[0]);
   EXPECT_TRUE(r.out.qd_ref_rad_s.isZero());
+}
+
+// swing_yaw_lead_s: the swing foot's yaw target is the desired heading that far ahead at the
+// desired yaw rate (plan: 0.3 rad turning at 0.4 rad/s), its yaw-rate feedforward unchanged;
+// THOC's swing-foot level then asks kp_yaw x the lead's 0.1 rad more of the foot's yaw
+// acceleration (J_yaw udot, the same state in both runs: the same Jdot u).
+TEST_F(WbcSwingVelocity, SwingYawTargetLeadsTheHeadingAtTheDesiredYawRate) {
+  const EstimatedState est = moving_estimate(0.8);
+  ControllerSettings settings;
+  const SwingRun now = run(est, settings);
+  settings.swing_yaw_lead_s = 0.25;
+  const SwingRun ahead = run(est, settings);
+  ASSERT_FALSE(now.out.stance[0]);
+  ASSERT_FALSE(ahead.out.stance[0]);
+  EXPECT_DOUBLE_EQ(now.ref.yaw_des_rad, 0.3);
+  EXPECT_NEAR(ahead.ref.yaw_des_rad, 0.3 + 0.25 * 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(ahead.ref.yaw_rate_des_radps, now.ref.yaw_rate_des_radps);
+  EXPECT_EQ(ahead.allocations, 0u);
+  Eigen::VectorXd q(model_.nq), u(model_.nv);
+  model_state_from_estimate(est, q, u);
+  model::Data data(model_);
+  model::compute_all(model_, data, q, u);
+  Eigen::MatrixXd J(4, model_.nv);
+  model::contact_jacobian(model_, data, model_.frame_id(kContactFrames[0]), J);  // rows [w_z; v_xyz]
+  const double dwdot_z = J.row(0).dot(ahead.udot - now.udot);
+  const double expected = settings.thoc.kp_swing[3] * 0.25 * 0.4;
+  EXPECT_NEAR(dwdot_z, expected, 1e-3 * expected) << "rad/s^2 (the hierarchy's regularisation: 0.02 % measured)";
 }
 
 }  // namespace
