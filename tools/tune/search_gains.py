@@ -73,6 +73,7 @@ SPACE = {
     "posture_integral.ki_yaw_per_s3": (0.0, 80.0, False),
     "swing_friction_compensation": (0.0, 1.0, False),  # share of the seal friction compensated in swing legs
     "swing_flow_reference": (0.0, 1.0, False),  # share of a swing joint's flow compensation at the reference velocity
+    "swing_yaw_lead_s": (0.0, 0.4, False),  # swing foot yaw target: the heading this far ahead at the desired yaw rate
     "max_height_error_m": (0.0, 0.05, False),  # height reference within this of the estimate; 0: the command
     "gait.landing_max_s": (0.0, 0.04, False),  # < 0.005: 0 (off): a kinematic touchdown lands at a bounded speed
     "gait.landing_holds_liftoff": (0.0, 1.0, False),  # > 0.5: true
@@ -135,6 +136,7 @@ def settings_yaml(p):
         f"stance_trust_from_contact_force: {flag(p['stance_trust_from_contact_force'])}",
         f"swing_friction_compensation: {p['swing_friction_compensation']!r}",
         f"swing_flow_reference: {p['swing_flow_reference']!r}",
+        f"swing_yaw_lead_s: {p['swing_yaw_lead_s']!r}",
         f"max_height_error_m: {p['max_height_error_m']!r}",
         f"plan_next_while_swinging: {flag(p['plan_next_while_swinging'])}",
         f"mpc: {{{'horizon_prediction: 10, horizon_control: 3, ' if p['mpc.long_horizon'] > 0.5 else ''}"
