@@ -21,6 +21,7 @@ OUT/cfg/N_robot.yaml (the robot config with the servo-law gains), OUT/best.yaml 
 Lockstep runs are deterministic: a candidate's score is reproducible bit for bit.
 """
 import argparse
+import csv
 import json
 import math
 import os
@@ -41,7 +42,7 @@ SPACE = {
     "thoc.kp_swing_z_ratio": (0.25, 5.0, True),
     "thoc.kp_posture_rp": (20.0, 150.0, True),
     "thoc.kp_posture_yaw": (20.0, 150.0, True),
-    "thoc.posture_damping_ratio": (0.3, 1.0, False),
+    "thoc.posture_damping_ratio": (0.5, 1.0, False),  # below ~0.5 a search found a gait pitching +-0.1 rad in place (docs/controller.md, session 16)
     "thoc.kp_height": (100.0, 600.0, True),
     "thoc.height_damping_ratio": (0.5, 1.2, False),
     "foot_placement.k_raibert_s": (0.0, 0.25, False),
@@ -90,7 +91,8 @@ SPACE = {
 ROBOT_YAML = os.path.join(ROOT, "config", "robot", "strider.yaml")
 
 # (scenario file, duration s, kind): kind "walk" scores tracked speed, "push" the pushes, "stop"
-# the speed after a commanded stop.
+# the speed after a commanded stop, "turn" the speed along and across the base's own heading
+# over the last 3 s (log.csv, plant truth) against the commanded forward speed.
 # "regression": the closed-loop tests' scenarios; "paper": those and the full case A.
 SUITES = {
     "regression": [
@@ -108,10 +110,13 @@ SUITES["cases_long"] = [("config/scenarios/paper_case_b.yaml", 12.0, "push"),
                         ("tools/tune/scenarios/paper_case_a_hold.yaml", 25.0, "walk")]
 # Issue 16's training suite: the two cases, the stop from 2.5 m/s, the turn at speed and short pushes.
 SUITES["locomotion"] = SUITES["cases"] + [("tools/tune/scenarios/stop_2p5.yaml", 15.0, "stop"),
-                                          ("tools/tune/scenarios/turn_1p5.yaml", 12.0, "walk"),
+                                          ("tools/tune/scenarios/turn_1p5.yaml", 12.0, "turn"),
                                           ("tools/tune/scenarios/push_short_1mps.yaml", 11.5, "push")]
 # The same with downward pushes at three more times (tools/tune/scenarios/push_down_1mps.yaml).
 SUITES["locomotion_down"] = SUITES["locomotion"] + [("tools/tune/scenarios/push_down_1mps.yaml", 11.5, "push")]
+# The same with case A on the 0.45 floor (tools/tune/scenarios/paper_case_a_friction045.yaml).
+SUITES["locomotion_robust"] = SUITES["locomotion"] + [("tools/tune/scenarios/paper_case_a_friction045.yaml", 20.0, "walk")]
+SUITES["turn"] = [("tools/tune/scenarios/turn_1p5.yaml", 12.0, "turn")]
 SUITES["push"] = [("config/scenarios/walk_1mps.yaml", 8.0, "walk"), ("config/scenarios/paper_case_b.yaml", 12.0, "push")]
 
 
@@ -232,6 +237,21 @@ def scenario_with_seed(src, seed, out_dir, controller=None):
     return path
 
 
+def heading_speeds(log_csv, t0):
+    """Mean truth base velocity (m/s) along and across the base's own heading from t0 to the end."""
+    along = across = 0.0
+    n = 0
+    with open(log_csv) as f:
+        for row in csv.DictReader(f):
+            if float(row["t_s"]) < t0:
+                continue
+            yaw, vx, vy = float(row["yaw_rad"]), float(row["vx_mps"]), float(row["vy_mps"])
+            along += math.cos(yaw) * vx + math.sin(yaw) * vy
+            across += -math.sin(yaw) * vx + math.cos(yaw) * vy
+            n += 1
+    return (along / n, across / n) if n else (float("nan"), float("nan"))
+
+
 def run_candidate(args, idx, p, scenarios):
     cfg = os.path.join(args.out, "cfg", f"{idx}.yaml")
     open(cfg, "w").write(settings_yaml(p))
@@ -267,7 +287,18 @@ def run_candidate(args, idx, p, scenarios):
                 clean = clean and r["pitch_abs_max_rad"] <= 0.1
             score += 0.5 if clean else 0.0
             detail[name + "_clean"] = int(clean)
-        if args.gait_score and kind in ("walk", "push", "stop"):
+        if kind == "turn":
+            # Speed along and across the base's heading (the truth yaw) over the last 3 s against the
+            # commanded forward speed: 1 on target, 0 from 0.3 m/s of vector error (a walk that follows
+            # the commanded path with its body turned off it crabs, and scores that).
+            track = 0.0
+            if not r["fell"]:
+                along, across = heading_speeds(os.path.join(run_dir, "log.csv"), duration - 3.0)
+                err = math.hypot(along - r["vx_cmd_final_mps"], across)
+                track = max(0.0, 1.0 - err / 0.3)
+                detail[name + "_along"], detail[name + "_across"] = round(along, 3), round(across, 3)
+            score += track
+        if args.gait_score and kind in ("walk", "push", "stop", "turn"):
             # Gait quality from the plant's truth (report.json gait): half for the median swing
             # apex reaching --apex-target (a swing, not a shuffle), half for the peak vertical
             # contact force within 1.5 kN (issue 16's touchdown bound); "clean" above also
@@ -299,7 +330,8 @@ def main():
     ap.add_argument("--suite", choices=sorted(SUITES), default="regression",
                     help="scenarios scored: regression (the closed-loop tests'), paper (and the full case A), "
                          "push (the 1 m/s walk and case B), cases (case A and B), cases_long, locomotion (the cases, the "
-                         "stop from 2.5 m/s, the turn at 1.5 m/s, short pushes at 1 m/s: issue 16)")
+                         "stop from 2.5 m/s, the turn at 1.5 m/s, short pushes at 1 m/s: issue 16), locomotion_robust "
+                         "(and case A on friction 0.45), turn (the turn only)")
     ap.add_argument("--center", help="JSON file with a candidate's parameters (best.json, default_center.json)")
     ap.add_argument("--uniform-share", type=float, default=0.3, help="share of candidates drawn uniformly")
     ap.add_argument("--perturb-share", type=float, default=0.4, help="share of the parameters perturbed per candidate")

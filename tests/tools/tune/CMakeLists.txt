@@ -27,3 +27,14 @@ add_test(NAME tune_search_gait_smoke
           --gait-score --range swing_friction_compensation=0,0.5
           --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 2.4)
 set_tests_properties(tune_search_gait_smoke PROPERTIES LABELS "tools;closed_loop" TIMEOUT 300)
+
+# The turn's score (kind "turn", suite turn): the speed along and across the base's own heading
+# over the last 3 s of the 0.8 rad/s turn at 1.5 m/s. The shipped defaults score 1.894 on seed 1
+# (1.512 m/s along, -0.030 across); tools/tune/flow_damped_center.json, which follows the
+# commanded path with its body 0.1 rad behind the heading, 1.331 (0.200 m/s across); a score
+# taken in the world frame, where the heading turns through 2.4 rad in those 3 s, would be near 1.
+add_test(NAME tune_search_turn_smoke
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/tune/search_gains.py --build ${CMAKE_BINARY_DIR}
+          --out ${CMAKE_CURRENT_BINARY_DIR}/turn_smoke --candidates 1 --seeds 1 --jobs 1 --suite turn
+          --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 1.85)
+set_tests_properties(tune_search_turn_smoke PROPERTIES LABELS "tools;closed_loop" TIMEOUT 300)
