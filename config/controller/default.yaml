@@ -34,6 +34,8 @@ swing_friction_compensation: 0
 swing_flow_reference: 0
 # s, a swing foot's yaw target leads the desired heading by the desired yaw rate times this; 0: the present desired heading
 swing_yaw_lead_s: 0
+# share of mu g (the MPC's mu), per heading-frame axis, at which the tracked walking command may follow the operator's; 0: the command as given
+command_accel_share: 1
 # leg odometry: the foot rolls on its sole about its long axis, the ankle moving at w_roll x sole_height_m; false: ankle at rest in stance
 rolling_foot_odometry: true
 # plan eq. 17 for the stance leg during the other's swing, so its swing starts toward a foothold

@@ -152,6 +152,11 @@ struct ControllerSettings {
   /// this (psi_des + w_des lead), so that in a turn the foot lands turned toward where the heading
   /// will be during its stance instead of where it is; 0: the present desired heading (eq. 26).
   double swing_yaw_lead_s = 0.0;
+  /// Share, 0..1, of mu g (the MPC's mu: 4.41 m/s^2 with the defaults), the horizontal acceleration
+  /// no contact force within the planned friction can exceed, at which the walking command the
+  /// planner tracks follows the operator's, per heading-frame axis (command_slew.h); 0: the
+  /// command as given (section 4).
+  double command_accel_share = 1.0;
   /// Leg odometry with the foot rolling on its sole about its long axis (the ankle moves at
   /// w_roll x sole_height_m over the contact line); false: the ankle is at rest in stance
   bool rolling_foot_odometry = true;

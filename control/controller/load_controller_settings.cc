@@ -133,6 +133,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "share of a swing joint's flow-compensation velocity taken from the swing reference (the rest: measured); 0: measured only"),
       field("swing_yaw_lead_s", s.swing_yaw_lead_s, closed(0, 1),
             "s, a swing foot's yaw target leads the desired heading by the desired yaw rate times this; 0: the present desired heading"),
+      field("command_accel_share", s.command_accel_share, closed(0, 1),
+            "share of mu g (the MPC's mu), per heading-frame axis, at which the tracked walking command may follow the operator's; 0: the command as given"),
       field("rolling_foot_odometry", s.rolling_foot_odometry,
             "leg odometry: the foot rolls on its sole about its long axis, the ankle moving at w_roll x sole_height_m; false: ankle at rest in stance"),
       field("plan_next_while_swinging", s.plan_next_while_swinging,

@@ -18,11 +18,19 @@ PlannerStage::PlannerStage(const model::Model& model, const ControllerSettings& 
   model::forward_kinematics(model, data_, q_, u_);
   const char* hips[kNumFeet] = {"l_hip_pitch", "r_hip_pitch"};
   for (int f = 0; f < kNumFeet; ++f) p_BH_B_[f] = model::frame_pose(model, data_, model.frame_id(hips[f])).translation();
+  // The horizontal acceleration the planned friction coefficient allows the whole weight (eq. 14b's
+  // mu; not the narrower fore-aft pyramid side: docs/controller.md "Command steps").
+  const double a = settings.command_accel_share * settings.mpc.mu * settings.mpc.gravity_mps2;
+  slew_settings_.max_accel_H_mps2 = Eigen::Vector2d(a, a);
 }
 
 void PlannerStage::reset(const EstimatedState& est) {
   yaw_des_ = est.base.rpy_rad.z();
   v_error_integral_.reset();
+  // The tracked command from the estimated velocity in the heading frame.
+  const double c = std::cos(yaw_des_), sn = std::sin(yaw_des_);
+  const Eigen::Vector3d& v = est.base.v_WB_W;
+  command_slew_.reset(Eigen::Vector2d(c * v.x() + sn * v.y(), -sn * v.x() + c * v.y()));
   plan_.valid = false;
 }
 
@@ -48,7 +56,10 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
   const double yaw = b.rpy_rad.z();
   yaw_des_ = yaw + std::clamp(std::remainder(yaw_des_ - yaw, 2.0 * M_PI), -s.max_yaw_lead_rad, s.max_yaw_lead_rad);
   const double c = std::cos(yaw_des_), sn = std::sin(yaw_des_);
-  const double vx = walking ? cmd.vx_mps : 0.0, vy = walking ? cmd.vy_mps : 0.0;
+  // The command tracked: reached at the planned pyramid's acceleration (command_slew.h).
+  if (walking) command_slew_.update(slew_settings_, Eigen::Vector2d(cmd.vx_mps, cmd.vy_mps), dt);
+  else command_slew_.reset();
+  const double vx = command_slew_.v_H_mps().x(), vy = command_slew_.v_H_mps().y();
   const Eigen::Vector3d v_des(c * vx - sn * vy, sn * vx + c * vy, 0.0);
 
   in_.state.rpy_rad = b.rpy_rad;

@@ -1,10 +1,11 @@
 #pragma once
 // The 100 Hz layer: desired state from the operator command (velocity
-// integration, section 4), Raibert foot placement for the swing / next swing
+// integration, section 4, of the command reached at a bounded acceleration), Raibert foot placement for the swing / next swing
 // leg (eq. 17), and the single-rigid-body MPC wrenches (eq. 11-16).
 // Construct once; update() is real-time safe.
 #include <array>
 
+#include "control/controller/command_slew.h"
 #include "control/controller/controller_settings.h"
 #include "control/controller/stage_types.h"
 #include "control/gait/gait_scheduler.h"
@@ -38,6 +39,8 @@ class PlannerStage {
   double yaw_des_ = 0.0;
   MpcPlan plan_;
   gait::VelocityErrorIntegral v_error_integral_;  ///< integral term of the foothold (foot_placement.h)
+  CommandSlewSettings slew_settings_;             ///< from command_accel_share and the MPC's pyramid
+  CommandSlew command_slew_;                      ///< the walking command tracked (heading frame)
 };
 
 }  // namespace strider::controller

@@ -4,6 +4,7 @@ strider_add_test(NAME test_controller_settings SOURCES test_controller_settings.
 strider_add_test(NAME test_servo_stage SOURCES test_servo_stage.cc LIBS strider_controller LABELS unit)
 strider_add_test(NAME test_estimation_stage SOURCES test_estimation_stage.cc LIBS strider_controller LABELS unit estimation)
 strider_add_test(NAME test_posture_integral SOURCES test_posture_integral.cc LIBS strider_controller LABELS unit)
+strider_add_test(NAME test_command_slew SOURCES test_command_slew.cc LIBS strider_controller LABELS unit)
 strider_add_test(NAME test_planner_stage SOURCES test_planner_stage.cc LIBS strider_controller LABELS unit)
 strider_add_test(NAME test_chamber_pressure_prediction SOURCES test_chamber_pressure_prediction.cc
   LIBS strider_controller strider_plant_hydraulics LABELS unit plant)

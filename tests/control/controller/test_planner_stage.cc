@@ -2,13 +2,16 @@
 // at e T_sw, the swing leg's foothold moves back by v times the shorter time to touchdown plus
 // half the shorter stance, and the next leg's by the shorter wait and swing as well (eq. 17's
 // p_com + v t_to_touchdown and t_stance / 2 v terms; worked out by hand from the settings).
-// And max_height_error_m: the height reference within that bound of the estimate.
+// And max_height_error_m: the height reference within that bound of the estimate; and the
+// tracked command: a stepped command reached at the planned pyramid's acceleration.
 #include "control/controller/cascade_controller.h"
 #include "control/controller/planner_stage.h"
 #include "control/robot/load_robot_config.h"
 #include "tests/support/test_paths.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace strider::controller {
 namespace {
@@ -107,6 +110,37 @@ TEST(PlannerStage, HeightReferenceStaysWithinMaxHeightErrorOfTheEstimate) {
   EXPECT_GT(off.fz_total_N, bounded.fz_total_N + 50.0);
   EXPECT_DOUBLE_EQ(stand_at(0.74, 0.02).z_des_m, 0.75);
   EXPECT_NEAR(stand_at(0.80, 0.02).z_des_m, 0.78, 1e-12);  // too high: bounded from above too
+}
+
+// A stop and a side step commanded as steps (the supervisor's stand, an operator's stick): the
+// desired velocity moves by share mu g dt per MPC period on each heading-frame axis (the bound
+// worked out from the settings here), then is the command; with command_accel_share 0, the
+// command at once.
+TEST(PlannerStage, SteppedCommandIsTrackedAtTheFrictionsAcceleration) {
+  const robot::RobotConfig robot = robot::load_robot_config(test::source_path("config/robot/strider.yaml"));
+  const model::Model model = load_controller_model(robot);
+  for (const double share : {1.0, 0.5, 0.0}) {
+    ControllerSettings s;
+    s.command_accel_share = share;
+    const double dt = s.mpc.dt_s, g = s.mpc.gravity_mps2;
+    const double ax = share * s.mpc.mu * g, ay = ax;
+    gait::GaitScheduler gait(s.gait);
+    const EstimatedState est = standing_estimate(0.75, 2.0);  // walking at 2 m/s, heading +x
+    PlannerStage planner(model, s);
+    planner.reset(est);
+    MotionCommand cmd;
+    cmd.vx_mps = 0.0, cmd.vy_mps = 0.5;
+    for (int k = 1; k <= 100; ++k) {
+      const MpcPlan& plan = planner.update(est, gait, cmd);
+      const double vx = share > 0.0 ? std::max(2.0 - ax * k * dt, 0.0) : 0.0;
+      const double vy = share > 0.0 ? std::min(ay * k * dt, 0.5) : 0.5;
+      ASSERT_NEAR(plan.v_des_W.x(), vx, 1e-9) << "share " << share << ", update " << k;
+      ASSERT_NEAR(plan.v_des_W.y(), vy, 1e-9) << "share " << share << ", update " << k;
+    }
+  }
+  // The defaults' bound: 0.449 g (4.41 m/s^2), above every ramp of the closed-loop suites.
+  const ControllerSettings d;
+  EXPECT_NEAR(d.command_accel_share * d.mpc.mu * d.mpc.gravity_mps2, 4.41, 0.01);
 }
 
 }  // namespace

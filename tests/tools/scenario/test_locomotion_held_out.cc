@@ -198,15 +198,37 @@ Eigen::Vector2d mean_velocity(const SilResult& r, double t0, double t1) {
 // mean over 13.25-13.75 s). Measured on seed 101: 0.008 m/s, 0.008-0.045 on seeds 101-111
 // (session 10, feet under the hips: 0.038, and 0.053-0.066 on 5 of 16 seeds; docs/controller.md
 // "Step width").
+// A walk ramped to 2.5 m/s by 8 s (quintic), then the command lines STOP (from 10 s) to END_S.
+SilResult stop_run(const std::string& stop, double end_s) {
+  SilResult r = walk_run("  - {t: 0.0, vx: 0.0}\n  - {t: 8.0, vx: 2.5, shape: quintic}\n" + stop, end_s);
+  if (!r.metrics.fell) {
+    EXPECT_NEAR(mean_velocity(r, 9.0, 10.0).x(), 2.5, 0.15) << "speed before the stop";  // 2.413
+  }
+  return r;
+}
+
 TEST(HeldOut, StopsFromTwoAndAHalfMetresPerSecondWithinTwoSeconds) {
-  const SilResult r = walk_run(
-      "  - {t: 0.0, vx: 0.0}\n  - {t: 8.0, vx: 2.5, shape: quintic}\n  - {t: 10.0, vx: 2.5}\n"
-      "  - {t: 11.5, vx: 0.0, shape: quintic}\n  - {t: 14.0, vx: 0.0}\n",
-      14.0);
+  const SilResult r =
+      stop_run("  - {t: 10.0, vx: 2.5}\n  - {t: 11.5, vx: 0.0, shape: quintic}\n  - {t: 14.0, vx: 0.0}\n", 14.0);
   ASSERT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
-  EXPECT_NEAR(mean_velocity(r, 9.0, 10.0).x(), 2.5, 0.15) << "speed before the stop";  // 2.413
   // The bound is 0.05 m/s; this one holds the margin the defaults reached.
   EXPECT_LT(mean_velocity(r, 13.25, 13.75).norm(), 0.025) << "speed 2 s after the stop";
+}
+
+// The same stop as a step (at 10 s), as striderd's supervisor gives it on a stand or a deadman
+// from walking: the planner tracks the command at no more than mu g (command_accel_share,
+// docs/controller.md "Command steps"). Measured on seed 101: no fall, 0.054 m/s 4 s after the
+// step (the mean over 13.75-14.25 s), back to -0.32 m/s on the way (seeds 1-10, 101-108: no
+// fall, 0.054-0.089 m/s, -0.31 to -0.42 m/s); with the step tracked as given it fell at 11.93 s
+// (16 of those 18 seeds fell, 11.7-12.0 s), walking backward out of the stop.
+TEST(HeldOut, StopsFromASteppedCommandAtTwoAndAHalfMetresPerSecond) {
+  const SilResult r = stop_run("  - {t: 10.0, vx: 0.0, shape: step}\n  - {t: 14.5, vx: 0.0}\n", 14.5);
+  ASSERT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  double vx_min = 0.0;
+  for (const LogRow& row : r.log)
+    if (row.truth.t_s >= 10.0) vx_min = std::min(vx_min, row.truth.v_WB_W.x());
+  EXPECT_GT(vx_min, -0.5) << "walked backward out of the stop";
+  EXPECT_LT(mean_velocity(r, 13.75, 14.25).norm(), 0.1) << "speed 4 s after the step";
 }
 
 // Paper case A's ramp to 2.5 m/s: the yaw over 16-20 s. Measured on seed 101: +-0.107 rad (the
