@@ -5,7 +5,11 @@ Each round runs tools/tune/search_gains.py with --center at the current best (it
 is the centre itself, so a round never loses ground), then moves the centre to the round's best
 candidate. With --require-no-fall a candidate that fell in stepping in place, the 1 m/s walk or
 case A to 1.5 m/s on any seed ranks 0.5 lower, so the climb keeps to candidates that pass the
-closed-loop tests' walking cases (docs/controller.md "Tuning", session 4).
+closed-loop tests' walking cases (docs/controller.md "Tuning", session 4). With
+--require-tracking SHARE a candidate that tracked a "walk" scenario's command (search_gains.py's
+max tracked speed over the final command, `*_tracked`) to less than SHARE on any seed ranks 0.5
+lower: the turn and the friction-0.45 walk scored more than case A's speed, and a climb on
+suite locomotion_robust traded case A's 2.5 m/s for them (tracked to 1.4 m/s; session 17).
 
   tools/tune/hill_climb.py --build build --out /tmp/climb --center tools/tune/default_center.json \\
       --rounds 20 --candidates 12 --require-no-fall -- --suite paper --seeds 1,2,3,4,5 \\
@@ -30,6 +34,11 @@ def fell_in_walking_case(detail):
     return any(v < 1 for k, v in detail.items() if k.startswith(WALKING_CASES) and k.rsplit("_s", 1)[-1].isdigit())
 
 
+def untracked_walk(detail, share):
+    """True if any seed of a walk scenario tracked less than share of its final command."""
+    return any(v < share for k, v in detail.items() if k.endswith("_tracked"))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--build", required=True, help="build directory with bin/strider-scenario")
@@ -40,6 +49,8 @@ def main():
     ap.add_argument("--rng-seed", type=int, default=100, help="round r draws with seed rng_seed + r")
     ap.add_argument("--require-no-fall", action="store_true",
                     help="rank a candidate that fell in a walking case (any seed) 0.5 lower")
+    ap.add_argument("--require-tracking", type=float, metavar="SHARE",
+                    help="rank a candidate that tracked a walk scenario's command to less than SHARE of it (any seed) 0.5 lower")
     ap.add_argument("--min-score", type=float, help="exit 1 if the final best's rank is below this (smoke test)")
     ap.add_argument("search_args", nargs=argparse.REMAINDER, help="-- then search_gains.py arguments")
     args = ap.parse_args()
@@ -53,6 +64,8 @@ def main():
 
     def rank(row):
         penalty = 0.5 if args.require_no_fall and fell_in_walking_case(row["detail"]) else 0.0
+        if args.require_tracking is not None and untracked_walk(row["detail"], args.require_tracking):
+            penalty += 0.5
         return row["score"] - penalty
 
     best_rank = None

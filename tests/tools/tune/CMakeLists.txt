@@ -38,3 +38,14 @@ add_test(NAME tune_search_turn_smoke
           --out ${CMAKE_CURRENT_BINARY_DIR}/turn_smoke --candidates 1 --seeds 1 --jobs 1 --suite turn
           --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 1.85)
 set_tests_properties(tune_search_turn_smoke PROPERTIES LABELS "tools;closed_loop" TIMEOUT 300)
+
+# --require-tracking: the shipped defaults track every walk of the regression suite to its final
+# command (score 2.0 on seed 1), so a share above 1 must cost them exactly the 0.5 penalty (rank
+# 1.500, below --min-score: the exit message is the pass condition).
+add_test(NAME tune_hill_climb_tracking_smoke
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/tune/hill_climb.py --build ${CMAKE_BINARY_DIR}
+          --out ${CMAKE_CURRENT_BINARY_DIR}/climb_tracking_smoke --rounds 1 --candidates 1 --require-tracking 1.01
+          --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 1.95
+          -- --seeds 1 --jobs 1)
+set_tests_properties(tune_hill_climb_tracking_smoke PROPERTIES LABELS "tools;closed_loop" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "best rank 1\\.500 below --min-score 1\\.95")
