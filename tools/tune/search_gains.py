@@ -91,8 +91,8 @@ SPACE = {
 ROBOT_YAML = os.path.join(ROOT, "config", "robot", "strider.yaml")
 
 # (scenario file, duration s, kind): kind "walk" scores tracked speed, "push" the pushes, "stop"
-# the speed after a commanded stop, "turn" the speed along and across the base's own heading
-# over the last 3 s (log.csv, plant truth) against the commanded forward speed.
+# the speed after a commanded stop, "heading" the speed along and across the base's own heading
+# over the last 3 s (log.csv, plant truth) against the commanded forward and lateral speed.
 # "regression": the closed-loop tests' scenarios; "paper": those and the full case A.
 SUITES = {
     "regression": [
@@ -110,13 +110,16 @@ SUITES["cases_long"] = [("config/scenarios/paper_case_b.yaml", 12.0, "push"),
                         ("tools/tune/scenarios/paper_case_a_hold.yaml", 25.0, "walk")]
 # Issue 16's training suite: the two cases, the stop from 2.5 m/s, the turn at speed and short pushes.
 SUITES["locomotion"] = SUITES["cases"] + [("tools/tune/scenarios/stop_2p5.yaml", 15.0, "stop"),
-                                          ("tools/tune/scenarios/turn_1p5.yaml", 12.0, "turn"),
+                                          ("tools/tune/scenarios/turn_1p5.yaml", 12.0, "heading"),
                                           ("tools/tune/scenarios/push_short_1mps.yaml", 11.5, "push")]
 # The same with downward pushes at three more times (tools/tune/scenarios/push_down_1mps.yaml).
 SUITES["locomotion_down"] = SUITES["locomotion"] + [("tools/tune/scenarios/push_down_1mps.yaml", 11.5, "push")]
 # The same with case A on the 0.45 floor (tools/tune/scenarios/paper_case_a_friction045.yaml).
 SUITES["locomotion_robust"] = SUITES["locomotion"] + [("tools/tune/scenarios/paper_case_a_friction045.yaml", 20.0, "walk")]
-SUITES["turn"] = [("tools/tune/scenarios/turn_1p5.yaml", 12.0, "turn")]
+# The same with the 0.5 m/s lateral walk (tools/tune/scenarios/lateral_0p5.yaml), which the
+# climb of session 17 on locomotion_robust lost (0.34 m/s) for want of it.
+SUITES["locomotion_full"] = SUITES["locomotion_robust"] + [("tools/tune/scenarios/lateral_0p5.yaml", 10.0, "heading")]
+SUITES["turn"] = [("tools/tune/scenarios/turn_1p5.yaml", 12.0, "heading")]
 SUITES["push"] = [("config/scenarios/walk_1mps.yaml", 8.0, "walk"), ("config/scenarios/paper_case_b.yaml", 12.0, "push")]
 
 
@@ -238,9 +241,11 @@ def scenario_with_seed(src, seed, out_dir, controller=None):
 
 
 def heading_speeds(log_csv, t0):
-    """Mean truth base velocity (m/s) along and across the base's own heading from t0 to the end."""
+    """Mean truth base velocity (m/s) along and across the base's own heading from t0 to the end,
+    and the last row's commanded vx, vy (m/s, heading frame)."""
     along = across = 0.0
     n = 0
+    cmd = (float("nan"), float("nan"))
     with open(log_csv) as f:
         for row in csv.DictReader(f):
             if float(row["t_s"]) < t0:
@@ -248,8 +253,9 @@ def heading_speeds(log_csv, t0):
             yaw, vx, vy = float(row["yaw_rad"]), float(row["vx_mps"]), float(row["vy_mps"])
             along += math.cos(yaw) * vx + math.sin(yaw) * vy
             across += -math.sin(yaw) * vx + math.cos(yaw) * vy
+            cmd = (float(row["vx_cmd_mps"]), float(row["vy_cmd_mps"]))
             n += 1
-    return (along / n, across / n) if n else (float("nan"), float("nan"))
+    return (along / n, across / n) + cmd if n else (float("nan"),) * 4
 
 
 def run_candidate(args, idx, p, scenarios):
@@ -288,18 +294,18 @@ def run_candidate(args, idx, p, scenarios):
                 clean = clean and r["pitch_abs_max_rad"] <= 0.1
             score += 0.5 if clean else 0.0
             detail[name + "_clean"] = int(clean)
-        if kind == "turn":
+        if kind == "heading":
             # Speed along and across the base's heading (the truth yaw) over the last 3 s against the
-            # commanded forward speed: 1 on target, 0 from 0.3 m/s of vector error (a walk that follows
-            # the commanded path with its body turned off it crabs, and scores that).
+            # commanded forward and lateral speed: 1 on target, 0 from 0.3 m/s of vector error (a turn
+            # that follows the commanded path with its body turned off it crabs, and scores that).
             track = 0.0
             if not r["fell"]:
-                along, across = heading_speeds(os.path.join(run_dir, "log.csv"), duration - 3.0)
-                err = math.hypot(along - r["vx_cmd_final_mps"], across)
+                along, across, vx_cmd, vy_cmd = heading_speeds(os.path.join(run_dir, "log.csv"), duration - 3.0)
+                err = math.hypot(along - vx_cmd, across - vy_cmd)
                 track = max(0.0, 1.0 - err / 0.3)
                 detail[name + "_along"], detail[name + "_across"] = round(along, 3), round(across, 3)
             score += track
-        if args.gait_score and kind in ("walk", "push", "stop", "turn"):
+        if args.gait_score and kind in ("walk", "push", "stop", "heading"):
             # Gait quality from the plant's truth (report.json gait): half for the median swing
             # apex reaching --apex-target (a swing, not a shuffle), half for the peak vertical
             # contact force within 1.5 kN (issue 16's touchdown bound); "clean" above also
@@ -332,7 +338,7 @@ def main():
                     help="scenarios scored: regression (the closed-loop tests'), paper (and the full case A), "
                          "push (the 1 m/s walk and case B), cases (case A and B), cases_long, locomotion (the cases, the "
                          "stop from 2.5 m/s, the turn at 1.5 m/s, short pushes at 1 m/s: issue 16), locomotion_robust "
-                         "(and case A on friction 0.45), turn (the turn only)")
+                         "(and case A on friction 0.45), locomotion_full (and the 0.5 m/s lateral walk), turn (the turn only)")
     ap.add_argument("--center", help="JSON file with a candidate's parameters (best.json, default_center.json)")
     ap.add_argument("--uniform-share", type=float, default=0.3, help="share of candidates drawn uniformly")
     ap.add_argument("--perturb-share", type=float, default=0.4, help="share of the parameters perturbed per candidate")

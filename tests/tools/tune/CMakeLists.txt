@@ -28,7 +28,7 @@ add_test(NAME tune_search_gait_smoke
           --center ${PROJECT_SOURCE_DIR}/tools/tune/default_center.json --min-score 2.4)
 set_tests_properties(tune_search_gait_smoke PROPERTIES LABELS "tools;closed_loop" TIMEOUT 300)
 
-# The turn's score (kind "turn", suite turn): the speed along and across the base's own heading
+# The turn's score (kind "heading", suite turn): the speed along and across the base's own heading
 # over the last 3 s of the 0.8 rad/s turn at 1.5 m/s. The shipped defaults score 1.894 on seed 1
 # (1.512 m/s along, -0.030 across); tools/tune/flow_damped_center.json, which follows the
 # commanded path with its body 0.1 rad behind the heading, 1.331 (0.200 m/s across); a score
