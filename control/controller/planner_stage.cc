@@ -56,7 +56,7 @@ const MpcPlan& PlannerStage::update(const EstimatedState& est, const gait::GaitS
   const double yaw = b.rpy_rad.z();
   yaw_des_ = yaw + std::clamp(std::remainder(yaw_des_ - yaw, 2.0 * M_PI), -s.max_yaw_lead_rad, s.max_yaw_lead_rad);
   const double c = std::cos(yaw_des_), sn = std::sin(yaw_des_);
-  // The command tracked: reached at the planned pyramid's acceleration (command_slew.h).
+  // The command tracked: reached at no more than command_accel_share mu g (command_slew.h).
   if (walking) command_slew_.update(slew_settings_, Eigen::Vector2d(cmd.vx_mps, cmd.vy_mps), dt);
   else command_slew_.reset();
   const double vx = command_slew_.v_H_mps().x(), vy = command_slew_.v_H_mps().y();
