@@ -283,9 +283,10 @@ def run_candidate(args, idx, p, scenarios):
             detail[name + "_v"] = r["vx_mean_last2s_mps"]
         if kind == "walk":
             v_cmd = max(r["vx_cmd_final_mps"], 1e-6)
-            score += (r["max_tracked_speed_mps"] or 0.0) / v_cmd
+            tracked = (r["max_tracked_speed_mps"] or 0.0) / v_cmd
+            score += tracked
             detail[name + "_v"] = r["max_tracked_speed_mps"]
-            detail[name + "_tracked"] = round((r["max_tracked_speed_mps"] or 0.0) / v_cmd, 4)
+            detail[name + "_tracked"] = round(tracked, 4)
             # Half more for a clean run: no fall, |roll| <= 0.05 rad and the height within
             # 0.75 +- 0.02 m throughout (after the first 2 s), the paper's case A thresholds.
             clean = (not r["fell"] and r["roll_abs_max_rad"] <= 0.05 and
