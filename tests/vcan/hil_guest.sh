@@ -8,7 +8,7 @@
 # Everything lands in $STRIDER_EXPORT (copied back to the host by vcan-vm --export); the
 # checks run on the host (tests/vcan/hil_vcan.sh, test_vcan_traffic). The script itself
 # fails only when a step could not run at all; what the robot did is for the checks.
-# Usage: hil_guest.sh BIN_DIR SOURCE_DIR SCENARIO
+# Usage: hil_guest.sh BIN_DIR SOURCE_DIR SCENARIO  (the injector: ... SCENARIO --inject PID)
 set -u
 bin="$1" src="$2" scenario="$3" out="${STRIDER_EXPORT:?run me with vcan-vm --export}"
 ifaces="vcan0 vcan1 vcan2"
@@ -16,6 +16,36 @@ ifaces="vcan0 vcan1 vcan2"
 # runner's default 60 s: both runs get 300 s to start and 300 s between simulated steps.
 now_s() { cut -d' ' -f1 /proc/uptime; }
 say() { echo "hil_guest [$(now_s) s]: $*"; }
+
+# The injector: once the daemon is in its walk (vcan0 has carried 3000 frames, about 0.4 s of
+# the 3 s schedule), unknown and malformed frames, every cansend started at once. It runs at
+# SCHED_FIFO 95, above the daemon's threads (90/80/70) and the plant: as SCHED_OTHER it was
+# starved by them, and under TCG the cansends went out 8 s after the trigger locally and after
+# the run had ended in CI (none counted). Each line of injected.txt:
+# KIND IFACE CANSEND-FRAME (KIND unknown: no node of the CAN map uses the id; malformed: a
+# node's feedback id with the wrong format or length).
+inject() {  # inject SCENARIO_PID (as "hil_guest.sh --inject SCENARIO_PID", under chrt)
+  candump -n 3000 vcan0 >/dev/null 2>&1 &
+  trigger_pid=$!
+  while kill -0 "$trigger_pid" 2>/dev/null; do
+    kill -0 "$1" 2>/dev/null || { kill "$trigger_pid"; say "injector: the run ended before vcan0 carried 3000 frames"; return 1; }
+    sleep 0.1
+  done
+  say "injector: vcan0 carried 3000 frames"
+  : >"$out/injected.txt"
+  for round in 1 2 3; do
+    for spec in "unknown vcan0 123##1.11.22.33.44" "unknown vcan2 7F0#DEADBEEF" \
+                "malformed vcan0 191#0102" "malformed vcan2 1B1##1.01.02.03.04.05.06.07.08"; do
+      (set -- $spec; cansend "$2" "$3" && echo "$spec" >>"$out/injected.txt") &
+    done
+  done
+  wait
+  say "injector: sent $(wc -l <"$out/injected.txt") frames"
+}
+if [ "${4:-}" = "--inject" ]; then
+  inject "$5"
+  exit $?
+fi
 
 # The recorders are SCHED_OTHER beside SCHED_FIFO processes on one vCPU: give their sockets
 # room for a long starvation (the kernel drops frames only when a receive queue is full;
@@ -48,33 +78,12 @@ for i in $ifaces; do
 done
 sleep 1  # candump prints no ready line; it opens its sockets within this
 
-# The injector: once the daemon is in its walk (vcan0 has carried 3000 frames, about 0.2 s of
-# the schedule), unknown and malformed frames, every cansend started at once: one after another
-# they took 10 s of guest time under TCG (process start-up), and on a quiet host the last ones
-# went out after the 3 s run had ended. Each line of injected.txt:
-# KIND IFACE CANSEND-FRAME (KIND unknown: no node of the CAN map uses the id; malformed: a
-# node's feedback id with the wrong format or length).
-inject() {  # inject SCENARIO_PID
-  while [ "$(wc -l <"$out/strider-candump-vcan0.log")" -lt 3000 ]; do
-    kill -0 "$1" 2>/dev/null || { say "injector: the run ended before vcan0 carried 3000 frames"; return 1; }
-    sleep 0.1
-  done
-  : >"$out/injected.txt"
-  for round in 1 2 3; do
-    for spec in "unknown vcan0 123##1.11.22.33.44" "unknown vcan2 7F0#DEADBEEF" \
-                "malformed vcan0 191#0102" "malformed vcan2 1B1##1.01.02.03.04.05.06.07.08"; do
-      (set -- $spec; cansend "$2" "$3" && echo "$spec" >>"$out/injected.txt") &
-    done
-  done
-  wait
-  say "injector: sent $(wc -l <"$out/injected.txt") frames"
-}
 say "lockstep run"
 t0=$(now_s)
 "$bin/strider-scenario" run "$scenario" --out "$out/lockstep" --mode hil --clock lockstep --bus socketcan:vcan0,vcan1,vcan2 \
   --daemon-config "$daemon_config" --start-timeout 300 --stall-timeout 300 --no-plots >"$out/lockstep.log" 2>&1 &
 scenario_pid=$!
-inject "$scenario_pid" >"$out/injector.log" 2>&1 &
+chrt -f 95 /bin/sh "$0" "$bin" "$src" "$scenario" --inject "$scenario_pid" >"$out/injector.log" 2>&1 &
 inject_pid=$!
 wait "$scenario_pid"
 echo "lockstep_rc=$?" >"$out/status.txt"
