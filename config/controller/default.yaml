@@ -17,23 +17,23 @@ sole_height_m: 0.06
 # rad, desired yaw kept within this of the estimate
 max_yaw_lead_rad: 1
 # m, MPC and THOC height reference = commanded height clamped to the estimate +- this; 0: the commanded height
-max_height_error_m: 0
+max_height_error_m: 0.01813
 # m, lateral distance kept between the feet in the heading frame (foothold clamp after eq. 17)
-min_step_width_m: 0.0876220877436395
+min_step_width_m: 0.1017
 # m, swing contact accepted only this close to the stance foot's height
-touchdown_clearance_m: 0.021768861375336453
+touchdown_clearance_m: 0.06
 # m, a swing foot this close to the stance foot's height is touched down (kinematic evidence); negative: that far below; -1: off
-ground_contact_clearance_m: 0.011732433509198278
+ground_contact_clearance_m: 0.001405
 # scale the filter's stance weight by the force-based contact probability (with the momentum observer)
 stance_trust_from_contact_force: false
 # joint torque from pressures less the actuators' modelled seal friction; false: pressures only
 subtract_seal_friction: false
 # fraction of the actuators' modelled seal friction added to a swing leg's force set-point (stance legs: the robot's servo_law.friction_compensation)
-swing_friction_compensation: 0
+swing_friction_compensation: 0.3401
 # share of a swing joint's flow-compensation velocity taken from the swing reference (the rest: measured); 0: measured only
-swing_flow_reference: 0
+swing_flow_reference: 0.2219
 # s, a swing foot's yaw target leads the desired heading by the desired yaw rate times this; 0: the present desired heading
-swing_yaw_lead_s: 0
+swing_yaw_lead_s: 0.3276
 # share of mu g (the MPC's mu), per heading-frame axis, at which the tracked walking command may follow the operator's; 0: the command as given
 command_accel_share: 1
 # leg odometry: the foot rolls on its sole about its long axis, the ankle moving at w_roll x sole_height_m; false: ankle at rest in stance
@@ -66,13 +66,13 @@ mpc:
   # true: input cost ||u - u_weight||_R about the stance weight share; false: ||u||_R as in eq. 13a
   r_about_weight_share: true
   # friction coefficient (eq. 14b-c), section 6: 0.6
-  mu: 0.44921488432290074
+  mu: 0.433
   # |f_x| <= scale mu f_z, lateral rows keep mu (rectangular pyramid; corner inside the ground cone if mu^2 (1 + scale^2) <= mu_g^2); 1: eq. 14b
-  fore_aft_mu_scale: 0.6321234536809845
+  fore_aft_mu_scale: 0.9159
   # N, normal force lower bound (eq. 14a)
   fz_min_N: 0
   # N, normal force upper bound (eq. 14a), section 6: 600
-  fz_max_N: 1320
+  fz_max_N: 1400
   # m, ankle projection to the toe contact (eq. 14c)
   l_toe_m: 0.12
   # m, ankle projection to the heel contact (eq. 14c)
@@ -81,21 +81,21 @@ mpc:
 # Gait scheduler: alternating single support (time-sharing control), section 6.
 gait:
   # s, swing duration T_sw (eq. 18 phase m = t / T_sw), section 6: at most 0.25
-  swing_duration_s: 0.2136853437155385
+  swing_duration_s: 0.1715
   # s, stance duration of one leg, >= swing; double support (stance - swing) / 2 after touchdown
-  stance_duration_s: 0.2136853437155385
+  stance_duration_s: 0.1715
   # swing phase from which a contact ends the swing early (before: scuff, ignored)
-  early_touchdown_phase: 0.6160864286365965
+  early_touchdown_phase: 0.7086
   # swing phase at which touchdown is expected (contact prediction, lift-off timing, eq. 17 timing; not in the paper); 1: the nominal end
-  expected_touchdown_phase: 0.9521356870851558
+  expected_touchdown_phase: 0.9897
   # s, longest wait for contact past the nominal swing end before stance is forced
-  late_touchdown_max_s: 0.10575461538306921
+  late_touchdown_max_s: 0.03381
   # N, estimated f_z above which a swing foot is in contact
-  contact_on_N: 137.2023030679331
+  contact_on_N: 186.4
   # N, f_z below which contact is released, < contact_on_N
-  contact_off_N: 68.60115153396654
+  contact_off_N: 93.18
   # s, landing after a kinematic touchdown (not in the paper): the foot comes down at a bounded speed (landing.*) instead of being loaded, until force contact or this long; 0: off
-  landing_max_s: 0
+  landing_max_s: 0.01539
   # the other leg stays in stance until the landing is confirmed; false: it lifts off at the kinematic touchdown
   landing_holds_liftoff: false
   # leg that swings first: 0 left, 1 right
@@ -104,19 +104,19 @@ gait:
 # Raibert foot placement, eq. 17.
 foot_placement:
   # s, Raibert velocity-error gain k (eq. 17) along the heading
-  k_raibert_s: 0.17826127541588122
+  k_raibert_s: 0.2029
   # s, Raibert gain across the heading (not in the paper; = k_raibert_s: eq. 17's single k)
-  k_raibert_lateral_s: 0.22063999129338863
+  k_raibert_lateral_s: 0.1
   # m, foothold target below the stance plane (eq. 17 z), paper: 10 mm
   touchdown_depth_m: 0.01
   # m, largest horizontal foothold distance from the hip's ground projection (along the heading)
-  max_step_m: 0.2323068182244167
+  max_step_m: 0.2463
   # m, largest foothold offset across the heading (step ellipse, not in the paper); = max_step_m: a circle
-  max_lateral_step_m: 0.20471219975611538
+  max_lateral_step_m: 0.182
   # m/s^2, g in the sqrt(z / g) term of eq. 17
   gravity_mps2: 9.81
   # 1/s, gain on the integral of the velocity error added to eq. 17 (not in the paper); 0: off
-  k_integral: 0.08044763555778944
+  k_integral: 0.1238
   # m, largest foothold offset of the integral term (anti wind-up)
   max_integral_offset_m: 0.1
   # s, lag of the reference velocity the integral term compares with (not in the paper); 0: the command itself
@@ -133,22 +133,22 @@ foot_placement:
 # Bezier swing trajectory, eq. 18.
 swing:
   # m, control-point height H (eq. 18; apex 0.75 H), section 6: 0.15
-  step_height_m: 0.08
+  step_height_m: 0.1051
   # swing phase from which foothold replanning is ignored
-  replan_freeze_phase: 0.6106574045226286
+  replan_freeze_phase: 0.6049
   # m/s, downward foot speed past the nominal swing end (late touchdown)
   late_extension_speed_mps: 0.3
   # m/s, largest downward foot speed at touchdown (lowers p2 of eq. 18); 0: the paper's p2
-  touchdown_speed_mps: 0.5315719611674382
+  touchdown_speed_mps: 0.3017
   # swing phase at which the x-y motion ends (x-y on phase min(m / e, 1), not in the paper); 1: eq. 18 on one clock
-  xy_end_phase: 0.9738670970113142
+  xy_end_phase: 0.9724
   # p1's x-y at p0 (x-y reference starts at rest, peaks mid-swing) instead of the paper's midpoint (starts at its peak)
   start_at_rest: true
 
 # Foot reference after a kinematic touchdown until force contact (gait.landing_max_s > 0; not in the paper).
 landing:
   # m/s, largest downward foot speed of a landing
-  max_speed_mps: 0.8
+  max_speed_mps: 0.9766
   # 1/s, landing speed per m of height above the target (ground less foot_placement.touchdown_depth_m)
   approach_gain_per_s: 40
   # 1/s, landing velocity error to acceleration feedforward of THOC's swing task
@@ -157,34 +157,34 @@ landing:
 # Estimator trust in a stance foot being at rest, from the gait timing (docs/estimation.md).
 stance_trust:
   # s, trust in a stance foot rises 0 -> 1 over this time after touchdown (impact, settling)
-  ramp_in_s: 0.016945420213279497
+  ramp_in_s: 0.008921
   # s, and falls 1 -> 0 over this time before the nominal lift-off (unloading, toe roll)
-  ramp_out_s: 0.015465247242508324
+  ramp_out_s: 0.0008704
 
 # Task-hierarchical whole-body QP (THOC), section 5.3 (eq. 19-32), gains section 6 / docs/thoc.md.
 thoc:
   # 1/s^2, base roll/pitch/yaw stiffness (eq. 24), section 6: 20 diag(3, 3, 1)
-  kp_posture: [59.65678845775723, 59.65678845775723, 133.79570518099734]
+  kp_posture: [146.2, 146.2, 126]
   # 1/s, base roll/pitch/yaw damping (eq. 24), section 6: 2 diag(3, 3, 1)
-  kd_posture: [9.971984610722435, 9.971984610722435, 14.9338832246782]
+  kd_posture: [22.79, 22.79, 21.16]
   # 1/s^2, base height stiffness (eq. 24), section 6: 300
-  kp_height: 577.5806601512267
+  kp_height: 396.7
   # 1/s, base height damping (eq. 24), section 6: 30
-  kd_height: 24.03290785883445
+  kd_height: 20.03
   # 1/s^2, swing foot [x, y, z, yaw] stiffness (eq. 26); section 6: 5 diag(1, 1, 1, 7), stiffer here
-  kp_swing: [581.5525477484925, 581.5525477484925, 145.38813693712314, 193.85084924949751]
+  kp_swing: [1318, 1318, 2934, 439.2]
   # 1/s, swing foot [x, y, z, yaw] damping (eq. 26); section 6: 0.5 diag(1, 1, 1, 7), stiffer here
-  kd_swing: [57.852837603018635, 57.852837603018635, 28.926418801509318, 33.40135136348651]
+  kd_swing: [87.11, 87.11, 130, 50.3]
   # swing foot yaw row in the base yaw level (below the swing foot's x, y, z) instead of the swing foot level
   swing_yaw_with_base_yaw: false
   # friction coefficient of the contact limits (eq. 31d, as eq. 14)
-  mu: 0.44921488432290074
+  mu: 0.433
   # |f_x| <= scale mu f_z in eq. 31d, as mpc.fore_aft_mu_scale
-  fore_aft_mu_scale: 0.6321234536809845
+  fore_aft_mu_scale: 0.9159
   # N, normal force lower bound on f_mpc + delta_f (eq. 31d)
   fz_min_N: 0
   # N, normal force upper bound on f_mpc + delta_f (eq. 31d)
-  fz_max_N: 1320
+  fz_max_N: 1400
   # m, ankle to toe contact (eq. 31d yaw-moment limit)
   l_toe_m: 0.12
   # m, ankle to heel contact (eq. 31d yaw-moment limit)
@@ -197,7 +197,7 @@ thoc:
 # Roll/pitch/yaw integral action into THOC's posture task (eq. 24), mpc_thoc only.
 posture_integral:
   # 1/s^3, integral gains on the heading-frame roll, pitch and yaw error, fed forward into eq. 24 (not in the paper); 0: off
-  ki_per_s3: [0, 0, 2.4930477816820082]
+  ki_per_s3: [36.97, 36.97, 50.54]
   # rad/s^2, largest integral feedforward per axis (anti wind-up)
   max_wdot_radps2: 3
 
@@ -252,7 +252,7 @@ estimator:
     # m, leg-kinematics foot position noise per sample
     kin_position_sigma_m: 0.005
     # m/s, stance foot-velocity noise per sample
-    kin_velocity_sigma_mps: 0.11099902739834255
+    kin_velocity_sigma_mps: 0.1849
     # m, soft ground-height anchor of stance feet per sample; <= 0: off
     foot_height_sigma_m: 0.02
     # m, height the stance anchor pulls feet to (ankle over the sole: sole_height_m)
@@ -297,7 +297,7 @@ contact_force:
   # s, first-order low-pass on f_c before the flag; 0: off
   filter_time_constant_s: 0
   # 1/s, bandwidth of the leg momentum observer (inertia-compensated estimate); 0: quasi-static
-  momentum_observer_gain_per_s: 41.54453681959991
+  momentum_observer_gain_per_s: 204
   # s, larger or non-positive dt is bad input
   max_dt_s: 0.1
 

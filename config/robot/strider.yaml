@@ -111,12 +111,11 @@ sensors:
 
 # ---- hydraulic torque servo law (control/hydraulics/servo_law.h) --------------
 servo_law:
-  # Searched with the controller on the CAN cycle (docs/controller.md "Latency chain", "Tuning"
-  # session 6); the servo closes its loop on the state predicted one period ahead (ServoStage).
-  # hip_pitch held at 0.16 in the final climb: at 0.18 with ki 22.3 a blocked step settled in 49 ms
-  # without the bus delay (32 ms at 0.16) and in 31 ms behind it (test_servo_law, test_chamber_pressure_prediction).
-  kp: {hip_yaw: 0.11069887057911987, hip_roll: 0.11069887057911987, hip_pitch: 0.16, knee: 0.20908661336166795}  # per joint kind, left and right alike: spool per (force error / stall force); see docs/plant.md
-  ki_per_s: 22.338073225576462   # integral zero at ki/kp = 107 rad/s (knee) to 202 rad/s (hip yaw, roll)
+  # Searched with the controller (tools/tune/robust_center.json, docs/controller.md "A climb that
+  # keeps case A's speed"; session 6's values were kp 0.111 / 0.16 / 0.209, ki 22.3), rounded to
+  # four digits; the servo closes its loop on the state predicted one period ahead (ServoStage).
+  kp: {hip_yaw: 0.1370, hip_roll: 0.1370, hip_pitch: 0.1165, knee: 0.1981}  # per joint kind, left and right alike: spool per (force error / stall force); see docs/plant.md
+  ki_per_s: 7.758   # integral zero at ki/kp = 39 rad/s (knee) to 67 rad/s (hip pitch)
   integrator_limit: 0.2
   # Per joint kind. The hip yaw's load can be light (a swinging leg about its vertical axis, a stance
   # foot slipping in yaw): flow compensation on the extrapolated velocity is then a loop of gain

@@ -38,72 +38,74 @@ struct AnkleMotorSettings {
 struct ControllerSettings {
   ControllerSettings() {
     estimator.base.ground_height_m = sole_height_m;  // stance anchor: ankle over the sole
+    // The hydraulic robot's tuning: tools/tune/robust_center.json (docs/controller.md "A climb
+    // that keeps case A's speed"), a hill climb (tools/tune/hill_climb.py --gait-score
+    // --require-tracking 1.0) over these keys in lockstep SIL with the plant's hydraulic actuators,
+    // the Kalman filter and the CAN cycle's latency chain, on suite locomotion_robust and sensor
+    // seeds 1, 2 (case A and B, the 3 m/s ramp, the turn, the stops, pushes, plant variations),
+    // with k_raibert_lateral_s then set on those seeds; the servo-law gains of
+    // config/robot/strider.yaml were searched with it. Rounded to four significant digits; the
+    // held-out figures (docs/results.md) are measured on these rounded values. Component defaults
+    // stay at the paper's values where it gives them and no key here overrides them.
     // Friction pyramid inside the ground's cone (mu = 0.6): |f_y| <= mu_plan f_z and |f_x| <=
-    // fore_aft_mu_scale mu_plan f_z; its corner, sqrt(0.449^2 + 0.284^2) = 0.53, stays inside the
-    // cone. The search below gave the lateral rows more friction than the fore-aft ones: wide
-    // lateral steps after a side push need |f_y| / f_z up to the step's offset over the height.
-    //
-    // The rest of this block is the hydraulic robot's tuning, found by hill climbs over these keys
-    // in lockstep SIL with the plant's hydraulic actuators and the Kalman filter
-    // (tools/tune/search_gains.py, docs/controller.md "Tuning"); the servo-law gains of
-    // config/robot/strider.yaml were searched with it. Session 6 re-searched it on the CAN
-    // cycle's latency chain (docs/controller.md "Latency chain": commands applied at the next
-    // SYNC, THOC and MPC outputs handed on a tick / a release later, values through the CAN
-    // codecs), on which the session-5 values fell in case A at 12.5-13.9 s: kept is the candidate
-    // that meets the paper's case A and case B thresholds on sensor seeds 1-5 and steps and walks
-    // without a fall (swing task twice as stiff: the delayed servo doubled the swing foot's lag).
-    // Single results are sensitive to small changes (docs/controller.md "Status"), so the values
-    // are kept as measured. Component defaults stay at the paper's values
-    // where it gives them.
-    // The paper's p2 lands the foot at ~1.9 m/s; with the hydraulic legs that bounced the foot for
-    // ~50 ms after every touchdown (2-3 kN impacts): swing.touchdown_speed_mps bounds it.
-    // The swing starts toward a planned foothold (plan_next_while_swinging) with its x-y part at
-    // rest (swing.start_at_rest). A foot within ground_contact_clearance_m of the stance foot's
-    // height counts as down from early_touchdown_phase on (kinematic touchdown; flat ground).
-    // f_z max above section 6's 600 N: in single support the 150 N downward push alone needs 590 N.
-    mpc.mu = thoc.mu = 0.44921488432290074;
-    mpc.fore_aft_mu_scale = thoc.fore_aft_mu_scale = 0.6321234536809845;  // |f_x| <= scale mu f_z (more lateral than fore-aft friction)
-    // Section 6: 600 N (the -z push needs more). Not searched (session 11; it was, to 1149 N): the
-    // knee's 300 N m effort limit holds a vertical foot force at the nominal stance (base 0.75 m,
-    // the ankle 0.61 m under the hip pitch axis, thigh = shank = 0.38 m: the knee 0.227 m out) to
-    // 300 / 0.227 = 1324 N (docs/controller.md "Normal-force bound").
-    mpc.fz_max_N = thoc.fz_max_N = 1320.0;
-    gait.swing_duration_s = gait.stance_duration_s = 0.2136853437155385;  // section 6: at most 0.25 s
-    gait.contact_on_N = 137.2023030679331;
-    gait.contact_off_N = 68.60115153396654;
-    gait.early_touchdown_phase = 0.6160864286365965;
-    gait.expected_touchdown_phase = 0.9521356870851558;
-    gait.late_touchdown_max_s = 0.10575461538306921;
-    foot_placement.k_raibert_s = 0.17826127541588122;
-    foot_placement.k_raibert_lateral_s = 0.22063999129338863;
-    foot_placement.k_integral = 0.08044763555778944;
-    foot_placement.max_step_m = 0.2323068182244167;
-    foot_placement.max_lateral_step_m = 0.20471219975611538;
+    // fore_aft_mu_scale mu_plan f_z; its corner, 0.433 sqrt(1 + 0.916^2) = 0.587, stays inside it.
+    mpc.mu = thoc.mu = 0.4330;
+    mpc.fore_aft_mu_scale = thoc.fore_aft_mu_scale = 0.9159;  // |f_x| <= scale mu f_z
+    // Section 6: 600 N (in single support the 150 N downward push alone needs 590 N). The knee's
+    // 300 N m effort limit holds 300 / 0.227 = 1324 N at the nominal stance (docs/controller.md
+    // "Normal-force bound"); the climb's 1400 N is at its range's end, and THOC's torque limits
+    // bound what a bent knee is asked for.
+    mpc.fz_max_N = thoc.fz_max_N = 1400.0;
+    gait.swing_duration_s = gait.stance_duration_s = 0.1715;  // section 6: at most 0.25 s
+    gait.contact_on_N = 186.4;
+    gait.contact_off_N = 93.18;
+    // A foot within ground_contact_clearance_m of the stance foot's height counts as down from
+    // early_touchdown_phase on (kinematic touchdown; flat ground); such a touchdown lands for at
+    // most landing_max_s at no more than landing.max_speed_mps (docs/controller.md "Touchdown force at speed").
+    gait.early_touchdown_phase = 0.7086;
+    gait.expected_touchdown_phase = 0.9897;
+    gait.late_touchdown_max_s = 0.03381;
+    gait.landing_max_s = 0.01539;
+    landing.max_speed_mps = 0.9766;
+    foot_placement.k_raibert_s = 0.2029;
+    foot_placement.k_raibert_lateral_s = 0.1;  // set on training seeds 1, 2 (the climb's 0.022 walked 0.5 m/s at 0.34)
+    foot_placement.k_integral = 0.1238;
+    foot_placement.max_step_m = 0.2463;
+    foot_placement.max_lateral_step_m = 0.1820;
     foot_placement.max_speed_deficit_mps = 0.5;  // not searched: docs/controller.md "Push recovery"
     foot_placement.centripetal_lip = true;       // not searched: docs/controller.md "Turning"
     foot_placement.hip_inset_m = 0.05;             // chosen on training seeds 1-5: docs/controller.md "Step width"
     foot_placement.hip_inset_full_speed_mps = 2.5;
-    swing.touchdown_speed_mps = 0.5315719611674382;
-    swing.step_height_m = 0.08;  // section 6: 0.15 m
-    swing.replan_freeze_phase = 0.6106574045226286;
+    // The paper's p2 lands the foot at ~1.9 m/s; with the hydraulic legs that bounced the foot for
+    // ~50 ms after every touchdown (2-3 kN impacts): swing.touchdown_speed_mps bounds it. The swing
+    // starts toward a planned foothold (plan_next_while_swinging) with its x-y part at rest.
+    swing.touchdown_speed_mps = 0.3017;
+    swing.step_height_m = 0.1051;  // section 6: 0.15 m
+    swing.replan_freeze_phase = 0.6049;
     swing.start_at_rest = true;
-    swing.xy_end_phase = 0.9738670970113142;
-    stance_trust.ramp_in_s = 0.016945420213279497;
-    stance_trust.ramp_out_s = 0.015465247242508324;
-    thoc.kp_posture = {59.65678845775723, 59.65678845775723, 133.79570518099734};
-    thoc.kd_posture = {9.971984610722435, 9.971984610722435, 14.9338832246782};
-    thoc.kp_height = 577.5806601512267;
-    thoc.kd_height = 24.03290785883445;
-    thoc.kp_swing = {581.5525477484925, 581.5525477484925, 145.38813693712314, 193.85084924949751};
-    thoc.kd_swing = {57.852837603018635, 57.852837603018635, 28.926418801509318, 33.40135136348651};
-    estimator.base.kin_velocity_sigma_mps = 0.11099902739834255;
-    contact_force.momentum_observer_gain_per_s = 41.54453681959991;
-    min_step_width_m = 0.0876220877436395;
-    touchdown_clearance_m = 0.021768861375336453;
-    ground_contact_clearance_m = 0.011732433509198278;
+    swing.xy_end_phase = 0.9724;
+    stance_trust.ramp_in_s = 0.008921;
+    stance_trust.ramp_out_s = 0.0008704;
+    // PD pairs from a stiffness and a damping ratio: kd = 2 zeta sqrt(kp) (posture zeta 0.942,
+    // height 0.503, swing 1.2 with z 2.23x as stiff as x, y).
+    thoc.kp_posture = {146.2, 146.2, 126.0};
+    thoc.kd_posture = {22.79, 22.79, 21.16};
+    thoc.kp_height = 396.7;
+    thoc.kd_height = 20.03;
+    thoc.kp_swing = {1318.0, 1318.0, 2934.0, 439.2};
+    thoc.kd_swing = {87.11, 87.11, 130.0, 50.30};
+    posture_integral.ki_per_s3 = {36.97, 36.97, 50.54};
+    estimator.base.kin_velocity_sigma_mps = 0.1849;
+    contact_force.momentum_observer_gain_per_s = 204.0;
+    min_step_width_m = 0.1017;
+    touchdown_clearance_m = 0.06;
+    ground_contact_clearance_m = 0.001405;
     stance_trust_from_contact_force = false;
     plan_next_while_swinging = true;
-    posture_integral.ki_per_s3 = {0.0, 0.0, 2.4930477816820082};
+    swing_friction_compensation = 0.3401;
+    swing_flow_reference = 0.2219;
+    swing_yaw_lead_s = 0.3276;
+    max_height_error_m = 0.01813;
     // Not searched: docs/controller.md "Supply pressure estimate" (converges in ~1 s; a nominal
     // pump reads 0.3 % high, inside the deadband, so the servo keeps the configured pressure).
     supply_pressure.gain = 0.002;
@@ -152,7 +154,7 @@ struct ControllerSettings {
   /// this (psi_des + w_des lead), so that in a turn the foot lands turned toward where the heading
   /// will be during its stance instead of where it is; 0: the present desired heading (eq. 26).
   double swing_yaw_lead_s = 0.0;
-  /// Share, 0..1, of mu g (the MPC's mu: 4.41 m/s^2 with the defaults), the horizontal acceleration
+  /// Share, 0..1, of mu g (the MPC's mu: 4.25 m/s^2 with the defaults), the horizontal acceleration
   /// no contact force within the planned friction can exceed, at which the walking command the
   /// planner tracks follows the operator's, per heading-frame axis (command_slew.h); 0: the
   /// command as given (section 4).

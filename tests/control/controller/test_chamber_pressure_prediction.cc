@@ -97,16 +97,17 @@ double blocked_step_settle_s(int joint, double step_Nm, int command_delay_ticks)
   return settle;
 }
 
-// test_servo_law's criterion (2 % within 40 ms; the zero-delay loop settles in 20-38 ms): with the
-// prediction the held loop settles as fast; closing it on the measured pressures, it never does
-// (a limit cycle: the servo gains were set without the period of delay).
+// test_servo_law's criterion (2 % within 50 ms; the zero-delay loop settles in 26-42 ms): with the
+// prediction the held loop settles as fast; closing it on the measured pressures, it settles at
+// least twice as slowly or never (hip roll and knee limit-cycle: the servo gains were set with
+// the prediction; docs/plant.md).
 TEST(ServoStage, BlockedJointStepSettlesBehindTheOnePeriodCommandHold) {
   for (const int j : {0, 1, 2, 3}) {
     const double step = j == 3 ? 150.0 : 50.0;
     for (const double s : {step, -step}) {
-      EXPECT_LT(blocked_step_settle_s(j, s, 1), 0.040) << config().actuators[j].joint << " step " << s;
+      EXPECT_LT(blocked_step_settle_s(j, s, 1), 0.050) << config().actuators[j].joint << " step " << s;
     }
-    EXPECT_GT(blocked_step_settle_s(j, step, 0), 0.2) << config().actuators[j].joint;
+    EXPECT_GT(blocked_step_settle_s(j, step, 0), 2.0 * blocked_step_settle_s(j, step, 1)) << config().actuators[j].joint;
   }
 }
 

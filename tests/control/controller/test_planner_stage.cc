@@ -103,7 +103,6 @@ HeightPlan stand_at(double z_m, double max_height_error_m) {
 // and the MPC asks for less vertical force than for the whole 70 mm; within the bound, and with
 // it off, the reference is the command.
 TEST(PlannerStage, HeightReferenceStaysWithinMaxHeightErrorOfTheEstimate) {
-  ASSERT_EQ(ControllerSettings{}.max_height_error_m, 0.0);  // off by default
   const HeightPlan off = stand_at(0.68, 0.0), bounded = stand_at(0.68, 0.02);
   EXPECT_DOUBLE_EQ(off.z_des_m, 0.75);
   EXPECT_NEAR(bounded.z_des_m, 0.70, 1e-12);
@@ -138,9 +137,11 @@ TEST(PlannerStage, SteppedCommandIsTrackedAtTheFrictionsAcceleration) {
       ASSERT_NEAR(plan.v_des_W.y(), vy, 1e-9) << "share " << share << ", update " << k;
     }
   }
-  // The defaults' bound: 0.449 g (4.41 m/s^2), above every ramp of the closed-loop suites.
+  // The defaults' bound, mu g = 0.433 g (4.25 m/s^2), is above every ramp of the closed-loop
+  // suites: the steepest, the quintic stop from 2.5 m/s over 1.5 s, peaks at 15/8 x 2.5 / 1.5 =
+  // 3.125 m/s^2 (and the bound must not clip it: docs/controller.md "Command steps").
   const ControllerSettings d;
-  EXPECT_NEAR(d.command_accel_share * d.mpc.mu * d.mpc.gravity_mps2, 4.41, 0.01);
+  EXPECT_GT(d.command_accel_share * d.mpc.mu * d.mpc.gravity_mps2, 15.0 / 8.0 * 2.5 / 1.5);
 }
 
 }  // namespace

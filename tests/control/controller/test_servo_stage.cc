@@ -21,6 +21,9 @@ struct Fixture {
   EstimatedState est;
   TorqueCommand torque;
   Fixture() {
+    // Each test turns on the swing-leg option it checks (the shipped settings have both on).
+    settings.swing_friction_compensation = 0.0;
+    settings.swing_flow_reference = 0.0;
     torque.valid = true;
     torque.stance = {false, true};  // left swings
   }
@@ -103,7 +106,6 @@ TEST(ServoStage, SwingFrictionCompensationActsOnSwingLegsOnly) {
   Fixture x;  // left swings, right stands
   ControllerSettings comp = x.settings;
   comp.swing_friction_compensation = 1.0;
-  ASSERT_EQ(x.settings.swing_friction_compensation, 0.0);
   ServoStage off(x.robot, x.settings), on(x.robot, comp);
   for (int j = 0; j < kNumJoints; ++j) {
     x.s.q_rad[j] = 0.1;

@@ -141,6 +141,7 @@ TEST_F(WbcSwingVelocity, StraightLegGivesNoReference) {
 TEST_F(WbcSwingVelocity, SwingYawTargetLeadsTheHeadingAtTheDesiredYawRate) {
   const EstimatedState est = moving_estimate(0.8);
   ControllerSettings settings;
+  settings.swing_yaw_lead_s = 0.0;  // the shipped settings lead by 0.33 s
   const SwingRun now = run(est, settings);
   settings.swing_yaw_lead_s = 0.25;
   const SwingRun ahead = run(est, settings);

@@ -8,7 +8,7 @@ if(TARGET striderd AND TARGET strider-plant AND TARGET strider-monitor)
     PRIVATE strider_warnings)
   # Daemon + plant in lockstep HIL, the suite's tests in order on one daemon.
   strider_add_test(NAME test_telemetry_hil SOURCES test_telemetry_hil.cc
-    LIBS strider_telemetry_rig LABELS dds hil tools TIMEOUT 600)
+    LIBS strider_telemetry_rig strider_controller LABELS dds hil tools TIMEOUT 600)
   add_dependencies(test_telemetry_hil striderd strider-plant strider-monitor)
   # Its operator remotes send on the wall clock while the daemon runs lockstep: a test beside it
   # on 2 cores starves them past the 0.5 s deadman (seen in a ctest -j2: stand instead of walk).

@@ -15,6 +15,7 @@
 #include <memory>
 #include <sstream>
 
+#include "control/controller/load_controller_settings.h"
 #include "daemon/telemetry/bounded_string.h"
 #include "tests/support/test_paths.h"
 #include "tests/tools/monitor/telemetry_rig.h"
@@ -24,7 +25,12 @@ namespace {
 
 constexpr double kMassKg = 45.0;  // ARCHITECTURE.md: 45 kg total
 constexpr double kG = 9.81;
-constexpr double kFzMaxN = 1148.9;  // config/controller/default.yaml mpc.fz_max_N (striderd.yaml's controller)
+// Each foot's normal-force bound (eq. 14a): mpc.fz_max_N of striderd.yaml's controller settings.
+double fz_max_N() {
+  static const double fz =
+      controller::load_controller_settings(::strider::test::source_path("config/controller/default.yaml")).mpc.fz_max_N;
+  return fz;
+}
 // Fault codes (daemon/supervisor/fault.h).
 constexpr std::uint32_t kCommandRejected = 10, kDeadman = 11, kOperatorEstop = 15;
 
@@ -94,10 +100,11 @@ TEST_F(TelemetryHil, EveryTopicArrivesWithPlausibleValues) {
       EXPECT_GT(s.p_A_Pa[j], 0.0);      // supply 21 MPa, return ~0: chamber pressures in between
       EXPECT_LT(s.p_A_Pa[j], 30e6);
     }
-    // Estimated contact forces carry the robot's weight.
+    // Estimated contact forces carry the robot's weight; stepping in place, each touchdown's
+    // impact adds to it for a few ms (the shipped gait: up to 2.1 m g per sample, 105 mm swings).
     const double fz = s.f_c_est_W[3] + s.f_c_est_W[7];
     EXPECT_GT(fz, 0.5 * kMassKg * kG) << "t " << s.t_s;
-    EXPECT_LT(fz, 1.6 * kMassKg * kG) << "t " << s.t_s;
+    EXPECT_LT(fz, 2.5 * kMassKg * kG) << "t " << s.t_s;
   }
 
   // strider/controller: 100 Hz (every 10 ticks). "stand" steps in place, so per sample only
@@ -112,9 +119,9 @@ TEST_F(TelemetryHil, EveryTopicArrivesWithPlausibleValues) {
     for (int f = 0; f < 2; ++f) {
       const double fz = c.f_mpc_W[4 * f + 3], total = fz + c.delta_f_c_W[4 * f + 3];
       EXPECT_GE(fz, -1e-6) << "t " << c.t_s;
-      EXPECT_LE(fz, kFzMaxN + 1e-6) << "t " << c.t_s;
+      EXPECT_LE(fz, fz_max_N() + 1e-6) << "t " << c.t_s;
       EXPECT_GE(total, -1e-6) << "t " << c.t_s;
-      EXPECT_LE(total, kFzMaxN + 1e-6) << "t " << c.t_s;
+      EXPECT_LE(total, fz_max_N() + 1e-6) << "t " << c.t_s;
     }
     fz_mean += (c.f_mpc_W[3] + c.f_mpc_W[7]) / static_cast<double>(ct.size());
     EXPECT_GT(c.mpc_solve_us, 0.0);
@@ -304,7 +311,10 @@ TEST_F(TelemetryHil, DeadmanStopsTheRobot) {
   const double t_kill = rig().now_daemon_s();
   ASSERT_TRUE(rig().pump_until(30.0, [&] { return rig().state.back().mode == dds::RobotMode::kStand; })) << rig().error();
   const double t_stand = rig().now_daemon_s();
-  EXPECT_TRUE(has_fault(rig(), kDeadman, t_kill - 0.6)) << "no deadman fault event on strider/faults";
+  // The telemetry loop writes the faults it has popped before the state samples it pops next, so
+  // the stand's state sample can come a telemetry period before the deadman's fault event.
+  EXPECT_TRUE(rig().pump_until(5.0, [&] { return has_fault(rig(), kDeadman, t_kill - 0.6); }))
+      << "no deadman fault event on strider/faults after t " << t_kill - 0.6 << " s: " << rig().error();
   // The last command reached the daemon at most a deadman earlier than the kill was seen here;
   // command.deadman_s = 0.5 s later it stops (lockstep: the daemon runs on while we look).
   EXPECT_LT(t_stand - t_kill, 0.5 + 0.3);
