@@ -14,7 +14,9 @@ drawn uniformly from the whole range.
   tools/tune/search_gains.py --build build --out /tmp/tune --candidates 200
   tools/tune/search_gains.py --build build --out /tmp/tune --center tools/tune/default_center.json
 
-tools/tune/default_center.json holds the shipped defaults in this script's parameters.
+tools/tune/default_center.json holds the shipped defaults in this script's parameters (since session 18
+robust_center.json rounded to four digits; the derived swing PD and contact_off_N agree with the
+shipped values, rounded from the unrounded climb, to 0.05 %).
 
 Writes OUT/results.jsonl (one line per candidate), OUT/cfg/N.yaml (controller settings),
 OUT/cfg/N_robot.yaml (the robot config with the servo-law gains), OUT/best.yaml and OUT/best_robot.yaml.
