@@ -88,7 +88,8 @@ SilResult push_run(double deg, double impulse_Ns, double duration_s) {
 // 45 N s (the issue's floor for every direction) at 1 m/s, as 0.5 s and as 0.1 s pushes, in all
 // 8 directions. Measured on seed 101 (push from 5.0 s; docs/results.md "Beyond the paper"): the
 // smallest survived impulse is 67.5 N s (0.5 s, forward) and 46.4 N s (0.1 s, right);
-// before foot_placement.max_speed_deficit_mps backward fell at 33.8 / 26.3 N s.
+// before foot_placement.max_speed_deficit_mps backward fell at 33.8 / 26.3 N s. Session 18's
+// defaults: 82.3 N s (0.5 s, left and right) and 47.8 N s (0.1 s, left) at the worst of four phases.
 TEST(HeldOut, FortyFiveNewtonSecondPushesFromEverySideAtOneMetrePerSecond) {
   for (const double duration_s : {0.5, 0.1})
     for (int k = 0; k < 8; ++k) {
@@ -103,7 +104,8 @@ TEST(HeldOut, FortyFiveNewtonSecondPushesFromEverySideAtOneMetrePerSecond) {
 // The issue's -z push for 0.1 s, 112 N s (1120 N on top of the 441 N weight, mostly on one stance
 // leg), at 1 m/s from 5.0 s. Survived on seed 101 with the normal-force bound from the knee's
 // effort (fz_max_N 1320 N; 125 N s falls); with the searched 1149 N it fell at 5.47 s
-// (docs/controller.md "Normal-force bound"). At later push phases it still falls.
+// (docs/controller.md "Normal-force bound"). At later push phases it fell; with session 18's
+// defaults (fz_max_N 1400 N, the height-error bound) 211.2 N s survives at every phase.
 TEST(HeldOut, DownwardPushOf112NewtonSecondsOverATenthOfASecondAtOneMetrePerSecond) {
   const SilResult r = walk_run("  - {t: 0.0, vx: 0.0}\n  - {t: 2.5, vx: 1.0, shape: quintic}\n  - {t: 9.0, vx: 1.0}\n",
                                9.0, "  - {t0: 5.0, t1: 5.1, force_N: [0, 0, -1120]}\n");
@@ -113,7 +115,8 @@ TEST(HeldOut, DownwardPushOf112NewtonSecondsOverATenthOfASecondAtOneMetrePerSeco
 }
 
 // Backward walking at 0.5 m/s (quintic ramp over 2.5 s), the mean over the last 2 s (10-12 s)
-// within 0.05 m/s of the command: measured -0.484 / -0.483 / -0.482 m/s on seeds 101-103.
+// within 0.05 m/s of the command: measured -0.484 / -0.483 / -0.482 m/s on seeds 101-103
+// (session 18's defaults: -0.498 on all three).
 TEST(HeldOut, WalksBackwardAtHalfAMetrePerSecond) {
   const SilResult r = walk_run("  - {t: 0.0, vx: 0.0}\n  - {t: 2.5, vx: -0.5, shape: quintic}\n  - {t: 12.0, vx: -0.5}\n",
                                12.0);
@@ -149,7 +152,8 @@ TEST(HeldOut, WalksSidewaysAtHalfAMetrePerSecondAndReadsItsSpeed) {
 // in W, the hip yaw's flow compensation oscillating on a light load: docs/results.md); in
 // session 10 it walked at 1.22-1.24 m/s along its heading, drifting 0.18 m/s to the inside (the
 // velocity-error integral in W, eq. 17's centripetal term: docs/controller.md "Turning").
-// Measured on seed 101 (session 11): 0.80 rad/s, 1.508 m/s along the heading, no fall.
+// Measured on seed 101 (session 11): 0.80 rad/s, 1.508 m/s along the heading, no fall; session
+// 18's defaults: 1.502 m/s along (102 / 103: 1.504 / 1.505).
 TEST(HeldOut, TurnsAtPointEightRadiansPerSecondWalkingAtOnePointFiveMetresPerSecond) {
   const SilResult r = walk_run(
       "  - {t: 0.0, vx: 0.0}\n  - {t: 4.0, vx: 1.5, shape: quintic}\n  - {t: 6.0, vx: 1.5}\n"
@@ -195,7 +199,8 @@ Eigen::Vector2d mean_velocity(const SilResult& r, double t0, double t1) {
 }
 
 // A stop from 2.5 m/s commanded over 1.5 s (10 -> 11.5 s), then |v| < 0.05 m/s within 2 s (the
-// mean over 13.25-13.75 s). Measured on seed 101: 0.008 m/s, 0.008-0.045 on seeds 101-111
+// mean over 13.25-13.75 s). Session 18's defaults: 0.026 m/s (102 / 103: 0.025 / 0.025).
+// Before (session 11): 0.008 m/s on seed 101, 0.008-0.045 on seeds 101-111
 // (session 10, feet under the hips: 0.038, and 0.053-0.066 on 5 of 16 seeds; docs/controller.md
 // "Step width").
 // A walk ramped to 2.5 m/s by 8 s (quintic), then the command lines STOP (from 10 s) to END_S.
@@ -217,8 +222,9 @@ TEST(HeldOut, StopsFromTwoAndAHalfMetresPerSecondWithinTwoSeconds) {
 
 // The same stop as a step (at 10 s), as striderd's supervisor gives it on a stand or a deadman
 // from walking: the planner tracks the command at no more than mu g (command_accel_share,
-// docs/controller.md "Command steps"). Measured on seed 101: no fall, 0.054 m/s 4 s after the
-// step (the mean over 13.75-14.25 s), back to -0.32 m/s on the way (seeds 1-10, 101-108: no
+// docs/controller.md "Command steps"). Session 18's defaults on seed 101: no fall, 0.014 m/s 4 s
+// after the step (the mean over 13.75-14.25 s), back to -0.11 m/s on the way. Session 17's
+// defaults: 0.054 m/s, back to -0.32 m/s (seeds 1-10, 101-108: no
 // fall, 0.054-0.089 m/s, -0.31 to -0.42 m/s); with the step tracked as given it fell at 11.93 s
 // (16 of those 18 seeds fell, 11.7-12.0 s), walking backward out of the stop.
 TEST(HeldOut, StopsFromASteppedCommandAtTwoAndAHalfMetresPerSecond) {
@@ -231,7 +237,8 @@ TEST(HeldOut, StopsFromASteppedCommandAtTwoAndAHalfMetresPerSecond) {
   EXPECT_LT(mean_velocity(r, 13.75, 14.25).norm(), 0.1) << "speed 4 s after the step";
 }
 
-// Paper case A's ramp to 2.5 m/s: the yaw over 16-20 s. Measured on seed 101: +-0.107 rad (the
+// Paper case A's ramp to 2.5 m/s: the yaw over 16-20 s. Session 18's defaults: +-0.086 rad
+// (102 / 103: 0.086 / 0.088). Before, measured on seed 101: +-0.107 rad (the
 // issue asks +-0.1; 0.082-0.107 on seeds 101-111); with the feet under the hips +-0.151
 // (0.148-0.256 over 16 seeds). The bound holds the gain (docs/controller.md "Step width").
 TEST(HeldOut, CaseAYawSwingAtTwoAndAHalfMetresPerSecond) {
@@ -247,7 +254,8 @@ TEST(HeldOut, CaseAYawSwingAtTwoAndAHalfMetresPerSecond) {
 
 // Paper case A on a pump 15 % below the robot config's supply pressure: the servo's supply
 // pressure estimate (docs/controller.md "Supply pressure estimate") takes over within ~1 s.
-// Measured on seed 101: no fall, 2.444 m/s over the last 2 s; on the configured pressure the
+// Measured on seed 101: no fall, 2.444 m/s over the last 2 s (session 18's defaults: 2.509);
+// on the configured pressure the
 // flow compensation fell short with the joint speed and the robot fell at 10.98 s (seeds
 // 101-103: 10.98-11.20 s).
 TEST(HeldOut, CaseAWithTheSupplyPressureFifteenPercentLow) {
@@ -260,7 +268,8 @@ TEST(HeldOut, CaseAWithTheSupplyPressureFifteenPercentLow) {
 }
 
 // A forward command step (no ramp) from standing to 0.5 m/s at 2 s: no fall, and the mean over
-// 6-8 s within 0.05 m/s of the command: measured 0.508 / 0.512 / 0.512 m/s on seeds 101-103.
+// 6-8 s within 0.05 m/s of the command: measured 0.508 / 0.512 / 0.512 m/s on seeds 101-103
+// (session 18's defaults: 0.501 / 0.502 / 0.503).
 TEST(HeldOut, FollowsAForwardCommandStepOfHalfAMetrePerSecond) {
   const SilResult r = walk_run("  - {t: 0.0, vx: 0.0}\n  - {t: 2.0, vx: 0.5, shape: step}\n  - {t: 8.0, vx: 0.5}\n", 8.0);
   EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
