@@ -237,6 +237,18 @@ TEST(HeldOut, StopsFromASteppedCommandAtTwoAndAHalfMetresPerSecond) {
   EXPECT_LT(mean_velocity(r, 13.75, 14.25).norm(), 0.1) << "speed 4 s after the step";
 }
 
+// The issue's 3 m/s: a quintic ramp 0 -> 3 m/s over 18 s, held 5 s (locomotion_suite.py agility's
+// ramp). Session 18's defaults: no fall, 2.894 m/s over the last 2 s (seeds 102 / 103: 2.901 /
+// 2.898; training seeds 1-5: 2.90, the foothold's velocity-error integral at its 0.1 m clamp:
+// docs/controller.md "A climb that keeps case A's speed"); the defaults before fell at 14.6 s.
+TEST(HeldOut, HoldsThreeMetresPerSecond) {
+  const SilResult r =
+      walk_run("  - {t: 0.0, vx: 0.0}\n  - {t: 18.0, vx: 3.0, shape: quintic}\n  - {t: 23.0, vx: 3.0}\n", 23.0);
+  ASSERT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  EXPECT_GT(r.metrics.vx_mean_last2s_mps, 2.85) << "mean forward speed over the last 2 s";
+  EXPECT_LT(r.metrics.vx_mean_last2s_mps, 3.1);
+}
+
 // Paper case A's ramp to 2.5 m/s: the yaw over 16-20 s. Session 18's defaults: +-0.086 rad
 // (102 / 103: 0.086 / 0.088). Before, measured on seed 101: +-0.107 rad (the
 // issue asks +-0.1; 0.082-0.107 on seeds 101-111); with the feet under the hips +-0.151
