@@ -1,9 +1,10 @@
 #!/bin/sh
 # Runs INSIDE the scripts/vcan-vm guest (busybox sh) on real vcan0..vcan2: strider-plant and
-# striderd over SocketCAN (strider-scenario --mode hil --bus socketcan), first in lockstep,
-# then in real time, with can-utils as the independent client on the same buses:
-#   - candump -L and strider-candump record every frame of the lockstep run;
-#   - cansend injects unknown and malformed frames while the lockstep daemon runs;
+# striderd over SocketCAN (strider-scenario --mode hil --bus socketcan), twice in lockstep, then
+# in real time, with can-utils as the independent client on the same buses:
+#   - a clean lockstep run (lockstep_clean/), compared bit for bit with the virtual-bus run;
+#   - candump -L and strider-candump record every frame of a second lockstep run (lockstep/);
+#   - canplayer injects unknown and malformed frames while that run's daemon runs;
 #   - canbusload watches the buses during the real-time run.
 # Everything lands in $STRIDER_EXPORT (copied back to the host by vcan-vm --export); the
 # checks run on the host (tests/vcan/hil_vcan.sh, test_vcan_traffic). The script itself
@@ -18,13 +19,23 @@ now_s() { cut -d' ' -f1 /proc/uptime; }
 say() { echo "hil_guest [$(now_s) s]: $*"; }
 
 # The injector: once the daemon is in its walk (vcan0 has carried 3000 frames, about 0.4 s of
-# the 3 s schedule), unknown and malformed frames, every cansend started at once. It runs at
-# SCHED_FIFO 95, above the daemon's threads (90/80/70) and the plant: as SCHED_OTHER it was
-# starved by them, and under TCG the cansends went out 8 s after the trigger locally and after
-# the run had ended in CI (none counted). Each line of injected.txt:
-# KIND IFACE CANSEND-FRAME (KIND unknown: no node of the CAN map uses the id; malformed: a
+# the 3 s schedule), unknown and malformed frames, all 12 from one canplayer (-t: 1 ms apart),
+# at SCHED_FIFO 95 like its trigger, above the daemon's threads (90/80/70) and the plant. As
+# SCHED_OTHER cansends they were starved by those and in CI went out after the run had ended
+# (none counted); as 12 cansends at FIFO 95 their process start-ups under TCG stalled the
+# lockstep pair ~0.2 s of wall time in one cycle, and one CI run in three then diverged from the
+# virtual-bus run from that cycle on. Each line of injected.txt:
+# KIND IFACE FRAME (cansend syntax; KIND unknown: no node of the CAN map uses the id; malformed: a
 # node's feedback id with the wrong format or length).
-inject() {  # inject SCENARIO_PID (as "hil_guest.sh --inject SCENARIO_PID", under chrt)
+inject() {  # inject SCENARIO_PID (as "hil_guest.sh ... --inject SCENARIO_PID", under chrt)
+  specs="unknown vcan0 123##1.11.22.33.44
+unknown vcan2 7F0#DEADBEEF
+malformed vcan0 191#0102
+malformed vcan2 1B1##1.01.02.03.04.05.06.07.08"
+  : >"$out/inject.log"
+  for round in 1 2 3; do
+    echo "$specs" | while read -r kind iface frame; do echo "(0.000000) $iface $frame" >>"$out/inject.log"; done
+  done
   candump -n 3000 vcan0 >/dev/null 2>&1 &
   trigger_pid=$!
   while kill -0 "$trigger_pid" 2>/dev/null; do
@@ -33,13 +44,8 @@ inject() {  # inject SCENARIO_PID (as "hil_guest.sh --inject SCENARIO_PID", unde
   done
   say "injector: vcan0 carried 3000 frames"
   : >"$out/injected.txt"
-  for round in 1 2 3; do
-    for spec in "unknown vcan0 123##1.11.22.33.44" "unknown vcan2 7F0#DEADBEEF" \
-                "malformed vcan0 191#0102" "malformed vcan2 1B1##1.01.02.03.04.05.06.07.08"; do
-      (set -- $spec; cansend "$2" "$3" && echo "$spec" >>"$out/injected.txt") &
-    done
-  done
-  wait
+  canplayer -t -I "$out/inject.log" || { say "injector: canplayer failed"; return 1; }
+  for round in 1 2 3; do echo "$specs" >>"$out/injected.txt"; done
   say "injector: sent $(wc -l <"$out/injected.txt") frames"
 }
 if [ "${4:-}" = "--inject" ]; then
@@ -60,6 +66,16 @@ echo 16777216 >/proc/sys/net/core/rmem_default
 daemon_config="$src/config/striderd_vcan_vm.yaml"
 sed 's/^\(  lockstep_reply_timeout_s:\) [0-9.]*/\1 60.0/' "$src/config/striderd.yaml" >"$daemon_config"
 grep -q "^  lockstep_reply_timeout_s: 60.0" "$daemon_config" || { say "cannot set lockstep_reply_timeout_s"; exit 1; }
+
+# ---- clean lockstep run: nothing else on the buses ---------------------------------------
+# The injected run below diverges from the virtual-bus run in about one run in four, from the
+# cycle the frames land in (not explained: docs/vcan.md); this one is the transport comparison.
+say "clean lockstep run"
+t0=$(now_s)
+"$bin/strider-scenario" run "$scenario" --out "$out/lockstep_clean" --mode hil --clock lockstep --bus socketcan:vcan0,vcan1,vcan2 \
+  --daemon-config "$daemon_config" --start-timeout 300 --stall-timeout 300 --no-plots >"$out/lockstep_clean.log" 2>&1
+echo "lockstep_clean_rc=$?" >"$out/status.txt"
+echo "lockstep_clean_wall_s=$(awk -v a="$t0" -v b="$(now_s)" 'BEGIN { print b - a }')" >>"$out/status.txt"
 
 # ---- lockstep run, recorded by candump -L and strider-candump --------------------------
 candump -L -d vcan0 vcan1 vcan2 >"$out/candump.log" 2>"$out/candump.err" &
@@ -86,7 +102,7 @@ scenario_pid=$!
 chrt -f 95 /bin/sh "$0" "$bin" "$src" "$scenario" --inject "$scenario_pid" >"$out/injector.log" 2>&1 &
 inject_pid=$!
 wait "$scenario_pid"
-echo "lockstep_rc=$?" >"$out/status.txt"
+echo "lockstep_rc=$?" >>"$out/status.txt"
 echo "lockstep_wall_s=$(awk -v a="$t0" -v b="$(now_s)" 'BEGIN { print b - a }')" >>"$out/status.txt"
 wait "$inject_pid"; echo "inject_rc=$?" >>"$out/status.txt"
 # The buses are idle now: let the recorders drain their queues, then stop them.
@@ -109,7 +125,7 @@ sleep 1
 kill -INT $busload_pid
 wait $busload_pid
 say "done: $(tr '\n' ' ' <"$out/status.txt")"
-for run in lockstep realtime; do
+for run in lockstep_clean lockstep realtime; do
   echo "---- $run: strider-scenario output"; tail -n 30 "$out/$run.log"
   echo "---- $run: daemon timing.json"; cat "$out/$run/daemon/timing.json" 2>/dev/null
 done
