@@ -22,9 +22,10 @@ say() { echo "hil_guest [$(now_s) s]: $*"; }
 # the 3 s schedule), unknown and malformed frames, all 12 from one canplayer (-t: 1 ms apart),
 # at SCHED_FIFO 95 like its trigger, above the daemon's threads (90/80/70) and the plant. As
 # SCHED_OTHER cansends they were starved by those and in CI went out after the run had ended
-# (none counted); as 12 cansends at FIFO 95 their process start-ups under TCG stalled the
-# lockstep pair ~0.2 s of wall time in one cycle, and one CI run in three then diverged from the
-# virtual-bus run from that cycle on. Each line of injected.txt:
+# (none counted); 12 cansends at FIFO 95 stalled the lockstep pair ~0.2 s of wall time in one
+# cycle (one process start-up each under TCG). Injected in the run, the frames make it leave
+# the virtual-bus run in about 2 runs of 7, stall or not (not explained: docs/vcan.md), so the
+# transport comparison is the clean run's. Each line of injected.txt:
 # KIND IFACE FRAME (cansend syntax; KIND unknown: no node of the CAN map uses the id; malformed: a
 # node's feedback id with the wrong format or length).
 inject() {  # inject SCENARIO_PID (as "hil_guest.sh ... --inject SCENARIO_PID", under chrt)
@@ -68,8 +69,8 @@ sed 's/^\(  lockstep_reply_timeout_s:\) [0-9.]*/\1 60.0/' "$src/config/striderd.
 grep -q "^  lockstep_reply_timeout_s: 60.0" "$daemon_config" || { say "cannot set lockstep_reply_timeout_s"; exit 1; }
 
 # ---- clean lockstep run: nothing else on the buses ---------------------------------------
-# The injected run below diverges from the virtual-bus run in about one run in four, from the
-# cycle the frames land in (not explained: docs/vcan.md); this one is the transport comparison.
+# The injected run below leaves the virtual-bus run in about 2 runs of 7, from the cycle the
+# frames land in (not explained: docs/vcan.md); this one is the transport comparison.
 say "clean lockstep run"
 t0=$(now_s)
 "$bin/strider-scenario" run "$scenario" --out "$out/lockstep_clean" --mode hil --clock lockstep --bus socketcan:vcan0,vcan1,vcan2 \

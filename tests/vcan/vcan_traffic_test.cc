@@ -168,10 +168,11 @@ CodecError decode_on_bus(const protocol::CanMap& map, int bus, const can::CanFra
 }
 
 // The largest relative difference between two runs' ground truth (truth.csv under DIR_A and
-// DIR_B of the export, the same rows and columns), and where: "row R column C".
+// DIR_B of the export, the same rows and columns), and where: "row R column C" ("equal" when
+// every value is; infinity, with the row counts, when the files do not line up).
 double largest_truth_difference(const std::string& dir_a, const std::string& dir_b, std::string& where) {
   const auto a = lines_of(export_dir() + "/" + dir_a + "/truth.csv"), b = lines_of(export_dir() + "/" + dir_b + "/truth.csv");
-  where = "no rows";
+  where = "equal";
   if (a.size() < 1000 || a.size() != b.size() || a[0] != b[0]) {
     where = dir_a + ": " + std::to_string(a.size()) + " rows, " + dir_b + ": " + std::to_string(b.size());
     return std::numeric_limits<double>::infinity();
