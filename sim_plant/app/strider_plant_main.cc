@@ -55,6 +55,10 @@ answers on the CAN bus as the robot's valve nodes, foot motors and IMU would.
                       base CoM unless point_B is given); both checked strictly,
                       other keys are the scenario runner's
   --truth FILE        ground-truth CSV at 500 Hz (columns in docs/plant.md)
+  --command-wait S    lockstep: wall time to wait for a leg command that arrives after the
+                      next SYNC (the kernel's vcan loopback can reorder frames, docs/vcan.md)
+                      before stepping on the last one received (default 2.0; counted and
+                      reported as late)
   --can-map FILE      CAN map (default: ../can/can_map.yaml next to the robot YAML)
   --duration S        stop after S simulated seconds (default: run until signalled)
   --seed N            sensor noise seed (default 1)
@@ -92,6 +96,7 @@ struct Args {
   std::string robot, bus, clock = "lockstep", scenario, truth, can_map;
   double duration_s = 0.0;
   double kill_at_s = -1.0;                     ///< --kill-at; < 0: never
+  double command_wait_s = 2.0;                 ///< --command-wait (lockstep): the daemon's default lockstep reply timeout
   std::uint64_t seed = 1;
   std::vector<std::string> silence, garbage;   ///< NODE or NODE@T_s (garbage: [:KIND])
   std::vector<std::string> stuck, delay, reboot, pressure_offset, gyro_bias, bus_off, no_heartbeat, emcy;
@@ -116,6 +121,11 @@ Args parse(int argc, char** argv) {
     else if (k == "--can-map") a.can_map = v;
     else if (k == "--duration") a.duration_s = std::stod(v);
     else if (k == "--seed") a.seed = std::stoull(v);
+    else if (k == "--command-wait") {
+      a.command_wait_s = std::stod(v);
+      if (!(a.command_wait_s >= 0.0 && a.command_wait_s <= 600.0))
+        throw std::invalid_argument("--command-wait: expected 0..600 s, got " + v);
+    }
     else if (k == "--kill-at") {
       a.kill_at_s = std::stod(v);
       if (!(a.kill_at_s > 0.0)) throw std::invalid_argument("--kill-at: expected a plant time > 0 s, got " + v);
@@ -405,6 +415,7 @@ int run(const Args& a) {
     return true;
   };
   const bool lockstep = a.clock == "lockstep";
+  long late_commands = 0, missed_commands = 0;  // lockstep: leg commands after the next SYNC / never
   bool clock_started = false;
   timespec next;
   clock_gettime(CLOCK_MONOTONIC, &next);
@@ -422,6 +433,17 @@ int run(const Args& a) {
       emu.wait_any(sim.time_s(), 100'000'000);
       if (!emu.cycle_ready()) emu.service(sim.time_s());
       while (emu.cycle_ready() && (a.duration_s <= 0.0 || sim.time_s() < a.duration_s - 1e-9)) {
+        // The nodes apply the command answering the previous SYNC; one delivered after this
+        // SYNC is waited for (a command that never comes: the controller killed or bus-off).
+        if (!emu.commands_current()) {
+          ++late_commands;
+          const bool came = emu.await_commands(sim.time_s(), std::llround(a.command_wait_s * 1e9));
+          if (!came) ++missed_commands;
+          if (late_commands <= 5)
+            std::fprintf(stderr, "strider-plant: t = %.3f s: the leg command answering SYNC %u came after the next SYNC%s\n",
+                         sim.time_s(), emu.answered_counter(),
+                         came ? "; waited for it" : "; not within --command-wait: stepping on the last one received");
+        }
         if (!step_once()) return 2;
         emu.consume_cycle();
         emu.poll(sim.time_s());
@@ -454,6 +476,9 @@ int run(const Args& a) {
   const double wall_end = monotonic_s();
   std::fprintf(stderr, "strider-plant: stopped at t = %.3f s (%.1f s wall, %.2f s since the first step)\n", sim.time_s(),
                wall_end - wall0, wall_first_step < 0.0 ? 0.0 : wall_end - wall_first_step);
+  if (lockstep)
+    std::fprintf(stderr, "strider-plant: leg commands after the next SYNC: %ld (waited for), %ld not within --command-wait\n",
+                 late_commands - missed_commands, missed_commands);
   return 0;
 }
 

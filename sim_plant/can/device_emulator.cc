@@ -3,6 +3,7 @@
 #include <poll.h>
 
 #include <algorithm>
+#include <ctime>
 #include <stdexcept>
 
 #include "drivers/protocol/cia408.h"
@@ -30,7 +31,8 @@ DeviceEmulator::DeviceEmulator(const protocol::CanMap& map, std::vector<can::Can
                                const EmulatorOptions& options)
     : map_(map), buses_(std::move(buses)), options_(options), nodes_(map.nodes.size()),
       syncs_seen_(map.buses.size(), 0), out_(map.nodes.size()), out_status_(map.nodes.size()),
-      unread_(map.buses.size(), 1) {
+      unread_(map.buses.size(), 1), leg_counter_(map.legs.size(), 0) {
+  kept_.reserve(kMaxKeptFrames);
   if (buses_.size() != map_.buses.size()) throw std::runtime_error("DeviceEmulator: one open bus per CAN map bus needed");
   std::array<bool, kNumHydraulic> hyd{};
   std::array<bool, kNumAnkles> ank{};
@@ -98,6 +100,10 @@ int DeviceEmulator::poll_ready(double t_s, int sync_bus, const pollfd* fds, int 
   int syncs = 0;
   can::CanFrame f;
   const auto held = [&] { return cycle_hold_ && cycle_ready(); };
+  // Frames await_commands() read ahead come first: they precede what the sockets still hold.
+  std::size_t k = 0;
+  for (; k < kept_.size() && !held(); ++k) handle(kept_[k].bus, kept_[k].frame, t_s, syncs, sync_bus);
+  kept_.erase(kept_.begin(), kept_.begin() + static_cast<std::ptrdiff_t>(k));
   for (int b = 0; b < static_cast<int>(buses_.size()) && !held(); ++b) {
     const bool signalled = b < n_fds && fds[b].revents != 0;
     if (!unread_[b] && !signalled) continue;
@@ -108,6 +114,49 @@ int DeviceEmulator::poll_ready(double t_s, int sync_bus, const pollfd* fds, int 
   }
   update_commands();
   return syncs;
+}
+
+bool DeviceEmulator::is_awaited_command(int bus, const can::CanFrame& f) const {
+  if (f.is_error() || f.is_rtr() || f.is_extended()) return false;
+  for (const auto& leg : map_.legs) {
+    if (leg.bus != bus || f.id() != 0x200u + leg.group_id) continue;
+    protocol::LegCommand m;
+    return protocol::decode(f, leg.group_id, m) == protocol::CodecError::kOk && m.counter == answered_counter_;
+  }
+  return false;
+}
+
+bool DeviceEmulator::await_commands(double t_s, int64_t timeout_ns) {
+  timespec now;
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  const int64_t deadline = now.tv_sec * 1'000'000'000LL + now.tv_nsec + std::max<int64_t>(timeout_ns, 0);
+  pollfd fds[kMaxPollBuses];
+  for (;;) {
+    // Every bus, signalled or not: a backend may hold frames its descriptor does not show.
+    for (int b = 0; b < static_cast<int>(buses_.size()); ++b) {
+      can::CanFrame f;
+      while (kept_.size() < kMaxKeptFrames && buses_[b]->poll(f) == can::CanStatus::kOk) {
+        if (is_awaited_command(b, f)) {
+          int syncs = 0;
+          handle(b, f, t_s, syncs, 0);
+        } else {
+          kept_.push_back({b, f});  // handled after the step, in order
+        }
+      }
+      unread_[b] = 1;  // what is left (kept_ full) is read after the step
+    }
+    if (commands_current()) {
+      update_commands();
+      return true;
+    }
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    const int64_t left = deadline - (now.tv_sec * 1'000'000'000LL + now.tv_nsec);
+    if (left <= 0) return false;
+    const int64_t wait = std::min<int64_t>(left, 10'000'000);
+    const int n = fill_pollfds(fds);
+    const timespec ts{static_cast<time_t>(wait / 1'000'000'000), static_cast<long>(wait % 1'000'000'000)};
+    ::ppoll(fds, static_cast<nfds_t>(n), &ts, nullptr);
+  }
 }
 
 int DeviceEmulator::fill_pollfds(pollfd* fds) {
@@ -137,6 +186,13 @@ void DeviceEmulator::wait_any(double t_s, int64_t timeout_ns) {
   const timespec ts{static_cast<time_t>(timeout_ns / 1'000'000'000), static_cast<long>(timeout_ns % 1'000'000'000)};
   if (::ppoll(fds, static_cast<nfds_t>(n), &ts, nullptr) < 0) mark_all_unread();
   poll_ready(t_s, 0, fds, n);
+}
+
+bool DeviceEmulator::commands_current() const {
+  if (answered_counter_ == 0) return true;
+  for (const uint8_t c : leg_counter_)
+    if (c != answered_counter_) return false;
+  return true;
 }
 
 long DeviceEmulator::syncs_seen_on_all() const {
@@ -180,10 +236,12 @@ void DeviceEmulator::handle(int bus, const can::CanFrame& f, double t_s, int& sy
     for (auto& n : nodes_) n.heartbeat_lost = false;
     return;
   }
-  for (const auto& leg : map_.legs) {  // leg command (multicast RPDO)
+  for (std::size_t l = 0; l < map_.legs.size(); ++l) {  // leg command (multicast RPDO)
+    const auto& leg = map_.legs[l];
     if (leg.bus != bus || id != 0x200u + leg.group_id) continue;
     protocol::LegCommand m;
     if (protocol::decode(f, leg.group_id, m) != protocol::CodecError::kOk) return;
+    leg_counter_[l] = m.counter;
     for (int s = 0; s < protocol::kValvesPerLeg; ++s) {
       Node& n = nodes_[leg.valve_nodes[s]];
       n.spool = m.valve[s].spool_setpoint;

@@ -58,7 +58,26 @@ class DeviceEmulator {
   /// cycle's feedback can never act in this cycle's period (deterministic timing).
   void set_cycle_hold(bool on) { cycle_hold_ = on; }
   bool cycle_ready() const { return syncs_seen_on_all() > cycles_consumed_; }
-  void consume_cycle() { ++cycles_consumed_; }
+  /// Lockstep: the cycle is stepped. Frames await_commands() kept are handled, in order, by
+  /// the next poll() / wait_any().
+  void consume_cycle() {
+    ++cycles_consumed_;
+    answered_counter_ = sync_counter_;
+  }
+  /// Lockstep: true when every leg's latest command answers the SYNC of the cycle consumed last
+  /// (the command its nodes apply over the coming period), or no cycle was consumed yet.
+  bool commands_current() const;
+  /// Lockstep, a cycle ready but commands_current() false: reads the buses for up to timeout_ns
+  /// of wall time for the missing leg commands. The kernel's vcan loopback can deliver a frame
+  /// after one its sender wrote later (per-CPU receive backlogs, docs/vcan.md), so a leg
+  /// command can arrive after the next SYNC. Every other frame read meanwhile is kept (up to
+  /// kMaxKeptFrames, then the buses wait) and handled after consume_cycle(). True if they came.
+  bool await_commands(double t_s, int64_t timeout_ns);
+  /// Counter of the latest leg command of leg l (0: none yet), and the SYNC counter whose
+  /// answer the next step needs (0: none).
+  uint8_t leg_command_counter(int l) const { return leg_counter_[l]; }
+  uint8_t answered_counter() const { return answered_counter_; }
+  static constexpr std::size_t kMaxKeptFrames = 256;
 
   /// Producer heartbeats and the controller-heartbeat watchdog at time t_s.
   void service(double t_s);
@@ -114,6 +133,8 @@ class DeviceEmulator {
   int fill_pollfds(pollfd* fds);
   void mark_all_unread();
   void handle(int bus, const can::CanFrame& f, double t_s, int& syncs, int sync_bus);
+  // A leg command answering answered_counter_ on `bus` (the one await_commands() waits for).
+  bool is_awaited_command(int bus, const can::CanFrame& f) const;
   void on_sync(int bus, uint8_t counter);
   void send(int node, can::CanFrame& f);
   // Applies node's fault injection to f; false if the node is silenced (nothing to send).
@@ -145,6 +166,13 @@ class DeviceEmulator {
   std::vector<char> unread_;
   bool cycle_hold_ = false;
   long cycles_consumed_ = 0;
+  uint8_t answered_counter_ = 0;       ///< SYNC counter of the cycle consumed last (0: none)
+  std::vector<uint8_t> leg_counter_;   ///< per leg, counter of its latest command (0: none)
+  struct KeptFrame {
+    int bus = 0;
+    can::CanFrame frame{};
+  };
+  std::vector<KeptFrame> kept_;        ///< read by await_commands(), not handled yet (reserved kMaxKeptFrames)
   uint32_t garbage_state_ = 0x12345678u;
 };
 
