@@ -1,9 +1,9 @@
 #!/bin/sh
 # Runs INSIDE the scripts/vcan-vm guest (busybox sh) on real vcan0..vcan2: strider-plant and
-# striderd over SocketCAN (strider-scenario --mode hil --bus socketcan), twice in lockstep, then
-# in real time, with can-utils as the independent client on the same buses:
-#   - a clean lockstep run (lockstep_clean/), compared bit for bit with the virtual-bus run;
-#   - candump -L and strider-candump record every frame of a second lockstep run (lockstep/);
+# striderd over SocketCAN (strider-scenario --mode hil --bus socketcan), in lockstep, then in
+# real time, with can-utils as the independent client on the same buses:
+#   - candump -L and strider-candump record every frame of the lockstep run (lockstep/), which
+#     is compared bit for bit with the virtual-bus run;
 #   - canplayer injects unknown and malformed frames while that run's daemon runs;
 #   - canbusload watches the buses during the real-time run.
 # Everything lands in $STRIDER_EXPORT (copied back to the host by vcan-vm --export); the
@@ -23,9 +23,7 @@ say() { echo "hil_guest [$(now_s) s]: $*"; }
 # at SCHED_FIFO 95 like its trigger, above the daemon's threads (90/80/70) and the plant. As
 # SCHED_OTHER cansends they were starved by those and in CI went out after the run had ended
 # (none counted); 12 cansends at FIFO 95 stalled the lockstep pair ~0.2 s of wall time in one
-# cycle (one process start-up each under TCG). Injected in the run, the frames make it leave
-# the virtual-bus run in about 2 runs of 7, stall or not (not explained: docs/vcan.md), so the
-# transport comparison is the clean run's. Each line of injected.txt:
+# cycle (one process start-up each under TCG). Each line of injected.txt:
 # KIND IFACE FRAME (cansend syntax; KIND unknown: no node of the CAN map uses the id; malformed: a
 # node's feedback id with the wrong format or length).
 inject() {  # inject SCENARIO_PID (as "hil_guest.sh ... --inject SCENARIO_PID", under chrt)
@@ -68,16 +66,6 @@ daemon_config="$src/config/striderd_vcan_vm.yaml"
 sed 's/^\(  lockstep_reply_timeout_s:\) [0-9.]*/\1 60.0/' "$src/config/striderd.yaml" >"$daemon_config"
 grep -q "^  lockstep_reply_timeout_s: 60.0" "$daemon_config" || { say "cannot set lockstep_reply_timeout_s"; exit 1; }
 
-# ---- clean lockstep run: nothing else on the buses ---------------------------------------
-# The injected run below leaves the virtual-bus run in about 2 runs of 7, from the cycle the
-# frames land in (not explained: docs/vcan.md); this one is the transport comparison.
-say "clean lockstep run"
-t0=$(now_s)
-"$bin/strider-scenario" run "$scenario" --out "$out/lockstep_clean" --mode hil --clock lockstep --bus socketcan:vcan0,vcan1,vcan2 \
-  --daemon-config "$daemon_config" --start-timeout 300 --stall-timeout 300 --no-plots >"$out/lockstep_clean.log" 2>&1
-echo "lockstep_clean_rc=$?" >"$out/status.txt"
-echo "lockstep_clean_wall_s=$(awk -v a="$t0" -v b="$(now_s)" 'BEGIN { print b - a }')" >>"$out/status.txt"
-
 # ---- lockstep run, recorded by candump -L and strider-candump --------------------------
 candump -L -d vcan0 vcan1 vcan2 >"$out/candump.log" 2>"$out/candump.err" &
 candump_pid=$!
@@ -103,7 +91,7 @@ scenario_pid=$!
 chrt -f 95 /bin/sh "$0" "$bin" "$src" "$scenario" --inject "$scenario_pid" >"$out/injector.log" 2>&1 &
 inject_pid=$!
 wait "$scenario_pid"
-echo "lockstep_rc=$?" >>"$out/status.txt"
+echo "lockstep_rc=$?" >"$out/status.txt"
 echo "lockstep_wall_s=$(awk -v a="$t0" -v b="$(now_s)" 'BEGIN { print b - a }')" >>"$out/status.txt"
 wait "$inject_pid"; echo "inject_rc=$?" >>"$out/status.txt"
 # The buses are idle now: let the recorders drain their queues, then stop them.
@@ -126,7 +114,7 @@ sleep 1
 kill -INT $busload_pid
 wait $busload_pid
 say "done: $(tr '\n' ' ' <"$out/status.txt")"
-for run in lockstep_clean lockstep realtime; do
+for run in lockstep realtime; do
   echo "---- $run: strider-scenario output"; tail -n 30 "$out/$run.log"
   echo "---- $run: daemon timing.json"; cat "$out/$run/daemon/timing.json" 2>/dev/null
 done

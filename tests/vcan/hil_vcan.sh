@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ctest vcan_hil: strider-plant and striderd over real vcan0..vcan2 inside the scripts/vcan-vm
-# guest (tests/vcan/hil_guest.sh: two lockstep runs, a clean and an injected one, and a real-time HIL run of
+# guest (tests/vcan/hil_guest.sh: a lockstep run, recorded and with frames injected, and a real-time HIL run of
 # config/scenarios/vcan_short.yaml, can-utils recording and injecting), then the host-side
 # checks of what the guest exported (test_vcan_traffic), against a lockstep run of the same
 # scenario on the userspace virtual bus on the host. A VM that cannot run (no qemu, no

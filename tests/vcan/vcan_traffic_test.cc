@@ -199,20 +199,25 @@ class VcanHil : public ::testing::Test {
   protocol::CanMap map_;
 };
 
-// The clean lockstep HIL run over vcan0..2 (lockstep_clean/: nothing else on the buses) against
+// The lockstep HIL run over vcan0..2 (lockstep/: recorded, frames injected) against
 // the same scenario in lockstep on the userspace virtual bus (host_virtual/, run by
 // hil_vcan.sh): the thresholds of the virtual-bus HIL tests (test_hil.cc: no fall, height
 // 0.75 +- 0.02 m above 0.73 m, roll within 0.05 rad) and, since lockstep HIL is
 // deterministic and the transport must not matter, the same metrics and the same ground truth.
 // The ground truth agrees to 1e-4 relative (measured: 5e-8 relative at most, the CSV's 9 digits;
 // the same binaries, but glibc's libm picks other code paths on the host's CPU than on qemu's).
+// The injected frames must not change it (InjectedFramesAreCountedAndControlIsKept), nor may the
+// kernel's delivery order: the vcan loopback delivered a leg command after the next SYNC in
+// about one run in four (per-CPU receive backlogs, docs/vcan.md), the plant then stepped on the
+// command before and the run left the virtual-bus run; the plant now waits for it (plant.log
+// counts them).
 TEST_F(VcanHil, LockstepRunMatchesTheVirtualBusRun) {
   const auto st = read_status();
-  ASSERT_EQ(st.count("lockstep_clean_rc"), 1u) << "the guest script did not finish the clean lockstep run";
-  EXPECT_EQ(st.at("lockstep_clean_rc"), "0") << test::read_text(export_dir() + "/lockstep_clean.log");
-  const std::string r = test::read_text(export_dir() + "/lockstep_clean/report.json");
+  ASSERT_EQ(st.count("lockstep_rc"), 1u) << "the guest script did not finish the lockstep run";
+  EXPECT_EQ(st.at("lockstep_rc"), "0") << test::read_text(export_dir() + "/lockstep.log");
+  const std::string r = test::read_text(export_dir() + "/lockstep/report.json");
   const std::string v = test::read_text(export_dir() + "/host_virtual/report.json");
-  ASSERT_FALSE(r.empty()) << "no lockstep_clean/report.json";
+  ASSERT_FALSE(r.empty()) << "no lockstep/report.json";
   ASSERT_FALSE(v.empty()) << "no host_virtual/report.json (the virtual-bus reference run)";
   EXPECT_EQ(json_token(r, "error"), "");
   EXPECT_EQ(json_token(r, "transport"), "socketcan:vcan0,socketcan:vcan1,socketcan:vcan2");
@@ -229,12 +234,15 @@ TEST_F(VcanHil, LockstepRunMatchesTheVirtualBusRun) {
     std::printf("%-22s vcan %-14s virtual bus %s\n", k, json_token(r, k).c_str(), json_token(v, k).c_str());
   }
   std::string where;
-  const double worst = largest_truth_difference("lockstep_clean", "host_virtual", where);
+  const double worst = largest_truth_difference("lockstep", "host_virtual", where);
   EXPECT_LE(worst, 1e-4) << "ground truth differs from the virtual-bus run by " << worst << " (relative) at " << where;
   std::printf("ground truth vs the virtual-bus run: largest relative difference %.3g (%s)\n", worst, where.c_str());
-  std::printf("clean lockstep run in the VM: %s s wall (guest clock), report wall_s %s\n",
-              st.count("lockstep_clean_wall_s") ? st.at("lockstep_clean_wall_s").c_str() : "?",
-              json_token(r, "wall_s").c_str());
+  std::printf("lockstep run in the VM: %s s wall (guest clock), report wall_s %s\n",
+              st.count("lockstep_wall_s") ? st.at("lockstep_wall_s").c_str() : "?", json_token(r, "wall_s").c_str());
+  const std::string plant_log = test::read_text(export_dir() + "/lockstep/plant.log");
+  const std::size_t late = plant_log.find("leg commands after the next SYNC");
+  EXPECT_NE(late, std::string::npos) << "plant.log has no late-command count";
+  if (late != std::string::npos) std::printf("plant: %s\n", plant_log.substr(late, plant_log.find('\n', late) - late).c_str());
 }
 
 // candump -L recorded the lockstep traffic; strider's codecs decode every frame, each frame's id
@@ -371,11 +379,7 @@ TEST_F(VcanHil, InjectedFramesAreCountedAndControlIsKept) {
   EXPECT_NEAR(json_number(r, "height_mean_m"), 0.75, 0.02);
   EXPECT_GT(json_number(r, "height_min_m"), 0.73);
   EXPECT_LE(json_number(r, "roll_abs_max_rad"), 0.05);
-  // Not asserted: in about one run in four the injected run leaves the virtual-bus run's ground
-  // truth from the cycle the frames land in (not explained; docs/vcan.md).
-  std::string where;
-  const double d = largest_truth_difference("lockstep", "host_virtual", where);
-  std::printf("injected run vs the virtual-bus run: largest relative difference %.3g (%s)\n", d, where.c_str());
+  // The run's ground truth is the virtual-bus run's: LockstepRunMatchesTheVirtualBusRun.
   std::printf("daemon counted unknown_frames %s, rejected_frames %s\n", json_token(t, "unknown_frames").c_str(),
               json_token(t, "rejected_frames").c_str());
 }
