@@ -118,7 +118,7 @@ foot_placement:
   # 1/s, gain on the integral of the velocity error added to eq. 17 (not in the paper); 0: off
   k_integral: 0.1238
   # m, largest foothold offset of the integral term (anti wind-up)
-  max_integral_offset_m: 0.1
+  max_integral_offset_m: 0.12
   # s, lag of the reference velocity the integral term compares with (not in the paper); 0: the command itself
   integral_reference_tau_s: 0
   # m/s, speed deficit along the command beyond which the Raibert term sees the bound and the integral pauses (not in the paper); 0: unbounded

@@ -70,6 +70,11 @@ struct ControllerSettings {
     foot_placement.k_raibert_s = 0.2029;
     foot_placement.k_raibert_lateral_s = 0.1;  // set on training seeds 1, 2 (the climb's 0.022 walked 0.5 m/s at 0.34)
     foot_placement.k_integral = 0.1238;
+    // Sized for the top commanded speed (3 m/s, striderd's command.max_vx_mps): at the 0.1 m
+    // clamp every seed held 2.90 m/s with the integral pinned there; 0.12 m holds 2.97-2.98 on
+    // training seeds 1-5 (0.13 / 0.15 m: 2 of 5 overshoot past 3 m/s and fall). docs/controller.md
+    // "Velocity integral clamp (session 19)".
+    foot_placement.max_integral_offset_m = 0.12;
     foot_placement.max_step_m = 0.2463;
     foot_placement.max_lateral_step_m = 0.1820;
     foot_placement.max_speed_deficit_mps = 0.5;  // not searched: docs/controller.md "Push recovery"

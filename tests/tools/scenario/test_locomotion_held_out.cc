@@ -238,14 +238,16 @@ TEST(HeldOut, StopsFromASteppedCommandAtTwoAndAHalfMetresPerSecond) {
 }
 
 // The 3 m/s: a quintic ramp 0 -> 3 m/s over 18 s, held 5 s (locomotion_suite.py agility's
-// ramp). Session 18's defaults: no fall, 2.894 m/s over the last 2 s (seeds 102 / 103: 2.901 /
-// 2.898; training seeds 1-5: 2.90, the foothold's velocity-error integral at its 0.1 m clamp:
-// docs/controller.md "A climb that keeps case A's speed"); the defaults before fell at 14.6 s.
+// ramp). The bound: the last-2 s mean within 0.1 m/s. Session 19's defaults (the
+// foothold's velocity-error integral clamped at 0.12 m): no fall, 2.975 m/s over the last 2 s
+// (seeds 102 / 103: 2.977 / 2.977; training seeds 1-5: 2.972-2.978). At session 18's 0.1 m clamp
+// every seed held 2.89-2.90 m/s (docs/controller.md "Velocity integral clamp (session 19)"); the
+// defaults before fell at 14.6 s.
 TEST(HeldOut, HoldsThreeMetresPerSecond) {
   const SilResult r =
       walk_run("  - {t: 0.0, vx: 0.0}\n  - {t: 18.0, vx: 3.0, shape: quintic}\n  - {t: 23.0, vx: 3.0}\n", 23.0);
   ASSERT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
-  EXPECT_GT(r.metrics.vx_mean_last2s_mps, 2.85) << "mean forward speed over the last 2 s";
+  EXPECT_GE(r.metrics.vx_mean_last2s_mps, 2.9) << "mean forward speed over the last 2 s";
   EXPECT_LT(r.metrics.vx_mean_last2s_mps, 3.1);
 }
 
