@@ -73,9 +73,7 @@ class DeviceEmulator {
   /// command can arrive after the next SYNC. Every other frame read meanwhile is kept (up to
   /// kMaxKeptFrames, then the buses wait) and handled after consume_cycle(). True if they came.
   bool await_commands(double t_s, int64_t timeout_ns);
-  /// Counter of the latest leg command of leg l (0: none yet), and the SYNC counter whose
-  /// answer the next step needs (0: none).
-  uint8_t leg_command_counter(int l) const { return leg_counter_[l]; }
+  /// The SYNC counter whose answer the next step needs (0: none).
   uint8_t answered_counter() const { return answered_counter_; }
   static constexpr std::size_t kMaxKeptFrames = 256;
 
