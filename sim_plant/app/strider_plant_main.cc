@@ -434,8 +434,9 @@ int run(const Args& a) {
       if (!emu.cycle_ready()) emu.service(sim.time_s());
       while (emu.cycle_ready() && (a.duration_s <= 0.0 || sim.time_s() < a.duration_s - 1e-9)) {
         // The nodes apply the command answering the previous SYNC; one delivered after this
-        // SYNC is waited for (a command that never comes: the controller killed or bus-off).
-        if (!emu.commands_current()) {
+        // SYNC is waited for, unless the controller has moved on (it stopped waiting for the
+        // plant: the command is not coming) or it never comes (the controller killed).
+        if (!emu.commands_current() && !emu.controller_ahead()) {
           ++late_commands;
           const bool came = emu.await_commands(sim.time_s(), std::llround(a.command_wait_s * 1e9));
           if (!came) ++missed_commands;

@@ -132,23 +132,31 @@ bool DeviceEmulator::await_commands(double t_s, int64_t timeout_ns) {
   const int64_t deadline = now.tv_sec * 1'000'000'000LL + now.tv_nsec + std::max<int64_t>(timeout_ns, 0);
   pollfd fds[kMaxPollBuses];
   for (;;) {
-    // Every bus, signalled or not: a backend may hold frames its descriptor does not show.
+    // Every bus, signalled or not: a backend may hold frames its descriptor does not show. A
+    // controller in lockstep sends at most one more SYNC per bus before the plant replies to it;
+    // a second one kept means it stopped waiting (controller_ahead()): the command is not coming.
+    bool moved_on = false;
     for (int b = 0; b < static_cast<int>(buses_.size()); ++b) {
       can::CanFrame f;
+      int syncs_kept = 0;
+      for (const KeptFrame& k : kept_) syncs_kept += k.bus == b && k.frame.id() == 0x080 ? 1 : 0;
       while (kept_.size() < kMaxKeptFrames && buses_[b]->poll(f) == can::CanStatus::kOk) {
         if (is_awaited_command(b, f)) {
           int syncs = 0;
           handle(b, f, t_s, syncs, 0);
         } else {
           kept_.push_back({b, f});  // handled after the step, in order
+          if (f.id() == 0x080 && !f.is_error() && !f.is_rtr() && !f.is_extended()) ++syncs_kept;
         }
       }
       unread_[b] = 1;  // what is left (kept_ full) is read after the step
+      moved_on = moved_on || syncs_kept >= 2;
     }
     if (commands_current()) {
       update_commands();
       return true;
     }
+    if (moved_on) return false;
     clock_gettime(CLOCK_MONOTONIC, &now);
     const int64_t left = deadline - (now.tv_sec * 1'000'000'000LL + now.tv_nsec);
     if (left <= 0) return false;
@@ -193,6 +201,10 @@ bool DeviceEmulator::commands_current() const {
   for (const uint8_t c : leg_counter_)
     if (c != answered_counter_) return false;
   return true;
+}
+
+bool DeviceEmulator::controller_ahead() const {
+  return !syncs_seen_.empty() && *std::max_element(syncs_seen_.begin(), syncs_seen_.end()) > cycles_consumed_ + 1;
 }
 
 long DeviceEmulator::syncs_seen_on_all() const {

@@ -71,8 +71,14 @@ class DeviceEmulator {
   /// of wall time for the missing leg commands. The kernel's vcan loopback can deliver a frame
   /// after one its sender wrote later (per-CPU receive backlogs, docs/vcan.md), so a leg
   /// command can arrive after the next SYNC. Every other frame read meanwhile is kept (up to
-  /// kMaxKeptFrames, then the buses wait) and handled after consume_cycle(). True if they came.
+  /// kMaxKeptFrames, then the buses wait) and handled after consume_cycle(). True if they came;
+  /// false at the timeout or as soon as a bus brings two more SYNCs (the controller moved on).
   bool await_commands(double t_s, int64_t timeout_ns);
+  /// Lockstep, a cycle ready: true when some bus has already carried a later SYNC. A controller
+  /// in lockstep sends the next SYNC only after every reply to this one, so that one no longer
+  /// waits for the plant (its reply timeout, its fallback clock): a missing command then is not
+  /// late but not coming, and is not waited for.
+  bool controller_ahead() const;
   /// The SYNC counter whose answer the next step needs (0: none).
   uint8_t answered_counter() const { return answered_counter_; }
   static constexpr std::size_t kMaxKeptFrames = 256;

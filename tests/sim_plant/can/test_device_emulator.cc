@@ -9,6 +9,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "drivers/can/open_can_bus.h"
@@ -54,9 +55,12 @@ class EmulatorLockstep : public ::testing::Test {
     for (auto& b : controller_) ASSERT_EQ(b->send(f), can::CanStatus::kOk);
   }
   void sync(uint8_t counter) {
+    for (int b = 0; b < static_cast<int>(controller_.size()); ++b) sync_on(b, counter);
+  }
+  void sync_on(int bus, uint8_t counter) {
     can::CanFrame f;
     ASSERT_EQ(protocol::encode(protocol::SyncMsg{counter}, f), CodecError::kOk);
-    for (auto& b : controller_) ASSERT_EQ(b->send(f), can::CanStatus::kOk);
+    ASSERT_EQ(controller_[bus]->send(f), can::CanStatus::kOk);
   }
   // Both legs' commands answering SYNC `counter`, every valve at `spool`.
   void command(uint8_t counter, double spool) {
@@ -139,6 +143,7 @@ TEST_F(EmulatorLockstep, LateCommandIsWaitedForAndLaterFramesWaitForTheStep) {
   ready_for_cycle_3_without_command_2();
   if (HasFatalFailure()) return;
   EXPECT_FALSE(emu_->commands_current()) << "command 2 has not come";
+  EXPECT_FALSE(emu_->controller_ahead()) << "no bus has a later SYNC: in lockstep, a late command";
   EXPECT_EQ(emu_->answered_counter(), 2);
   imu_feedback_counters(50);  // feedback 1..3 out of the way
   command(3, 0.3);
@@ -154,6 +159,36 @@ TEST_F(EmulatorLockstep, LateCommandIsWaitedForAndLaterFramesWaitForTheStep) {
   EXPECT_TRUE(emu_->commands_current());
   EXPECT_NEAR(emu_->commands().spool[kLeftKnee], 0.3, kSpoolLsb);
   EXPECT_EQ(imu_feedback_counters(200), std::vector<int>{4});
+}
+
+// A controller that stopped waiting for the plant (its lockstep reply timeout, its fallback
+// clock after a bus-off) puts later SYNCs on a bus before the plant steps: the cycle's command is
+// then not late but not coming, and the plant must not wait for it (in the bus-off test it waited
+// for hundreds, 2 s each, and the run took 12 minutes).
+TEST_F(EmulatorLockstep, ControllerAheadIsSeenFromALaterSync) {
+  sync(1);
+  ASSERT_TRUE(wait_ready());
+  step();
+  sync_on(0, 2);
+  sync_on(0, 3);  // bus 0 runs ahead: the controller did not wait for the replies to SYNC 2
+  for (int b = 1; b < static_cast<int>(controller_.size()); ++b) sync_on(b, 2);
+  // Every frame in the plant's sockets before it reads (it reads bus 0 to the end first).
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_TRUE(wait_ready());
+  EXPECT_FALSE(emu_->commands_current()) << "command 1 was never sent";
+  EXPECT_TRUE(emu_->controller_ahead());
+}
+
+// The controller moves on while the plant waits (two more SYNCs on a bus): the wait ends then,
+// not at its timeout.
+TEST_F(EmulatorLockstep, WaitEndsWhenTheControllerMovesOn) {
+  ready_for_cycle_3_without_command_2();
+  if (HasFatalFailure()) return;
+  sync(4);
+  sync(5);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_FALSE(emu_->await_commands(t_s_, 5'000'000'000));
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
 }
 
 // A command that never comes (the controller killed between SYNC and command): the wait ends
