@@ -14,6 +14,8 @@ namespace {
 
 constexpr timespec kZero{0, 0};
 
+bool is_sync(const can::CanFrame& f) { return !f.is_error() && !f.is_rtr() && !f.is_extended() && f.id() == 0x080; }
+
 using protocol::NmtCommandCode;
 using protocol::NmtState;
 namespace cia408 = protocol::cia408;
@@ -131,6 +133,9 @@ bool DeviceEmulator::await_commands(double t_s, int64_t timeout_ns) {
   clock_gettime(CLOCK_MONOTONIC, &now);
   const int64_t deadline = now.tv_sec * 1'000'000'000LL + now.tv_nsec + std::max<int64_t>(timeout_ns, 0);
   pollfd fds[kMaxPollBuses];
+  std::array<int, kMaxPollBuses> syncs_kept{};  // per bus, SYNCs in kept_ (read ahead of the step)
+  for (const KeptFrame& k : kept_)
+    if (is_sync(k.frame) && k.bus < kMaxPollBuses) ++syncs_kept[k.bus];
   for (;;) {
     // Every bus, signalled or not: a backend may hold frames its descriptor does not show. A
     // controller in lockstep sends at most one more SYNC per bus before the plant replies to it;
@@ -138,19 +143,17 @@ bool DeviceEmulator::await_commands(double t_s, int64_t timeout_ns) {
     bool moved_on = false;
     for (int b = 0; b < static_cast<int>(buses_.size()); ++b) {
       can::CanFrame f;
-      int syncs_kept = 0;
-      for (const KeptFrame& k : kept_) syncs_kept += k.bus == b && k.frame.id() == 0x080 ? 1 : 0;
       while (kept_.size() < kMaxKeptFrames && buses_[b]->poll(f) == can::CanStatus::kOk) {
         if (is_awaited_command(b, f)) {
           int syncs = 0;
           handle(b, f, t_s, syncs, 0);
         } else {
           kept_.push_back({b, f});  // handled after the step, in order
-          if (f.id() == 0x080 && !f.is_error() && !f.is_rtr() && !f.is_extended()) ++syncs_kept;
+          if (is_sync(f) && b < kMaxPollBuses) ++syncs_kept[b];
         }
       }
       unread_[b] = 1;  // what is left (kept_ full) is read after the step
-      moved_on = moved_on || syncs_kept >= 2;
+      moved_on = moved_on || (b < kMaxPollBuses && syncs_kept[b] >= 2);
     }
     if (commands_current()) {
       update_commands();
