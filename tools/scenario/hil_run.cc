@@ -144,6 +144,11 @@ std::vector<TruthSample> read_truth_csv(const std::string& path, std::vector<Log
     qd[j] = c.at(path, "qd_" + std::string(robot::kHydraulicJointNames[j]) + "_rad_s");
     tau[j] = c.at(path, "tau_" + std::string(robot::kHydraulicJointNames[j]) + "_Nm");
   }
+  std::array<int, 2> ankle_q{}, ankle_tau{};
+  for (int f = 0; f < 2; ++f) {
+    ankle_q[f] = c.at(path, "q_" + std::string(robot::kFootMotorJointNames[f]) + "_rad");
+    ankle_tau[f] = c.at(path, "tau_" + std::string(robot::kFootMotorJointNames[f]) + "_Nm");
+  }
   for (const auto& r : c.rows) {
     TruthSample s;
     s.t_s = r[t];
@@ -174,6 +179,10 @@ std::vector<TruthSample> read_truth_csv(const std::string& path, std::vector<Log
         row.q_true_rad[j] = r[q[j]];
         row.qd_true_rad_s[j] = r[qd[j]];
         row.tau_true_Nm[j] = r[tau[j]];
+      }
+      for (int f = 0; f < 2; ++f) {
+        row.ankle_q_true_rad[f] = r[ankle_q[f]];
+        row.ankle_tau_true_Nm[f] = r[ankle_tau[f]];
       }
       rows->push_back(row);
     }

@@ -184,6 +184,10 @@ SilResult run_sil(const Scenario& sc, const SilOptions& opt) {
         row.tau_true_Nm[i] = g.tau_Nm[i];
         row.spool_true[i] = g.spool[i];
       }
+      for (int f = 0; f < 2; ++f) {
+        row.ankle_q_true_rad[f] = g.ankle_q_rad[f];
+        row.ankle_tau_true_Nm[f] = g.ankle_tau_Nm[f];
+      }
       row.stance = ctrl.torque().stance;
       row.fz_est_N = {est.f_c_est[0][3], est.f_c_est[1][3]};
       row.p_WA = est.p_WA;
@@ -308,7 +312,7 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
   joint_columns("spool", ",");
   joint_columns("taut", ",");
   joint_columns("qt", ",");
-  out << "res_yaw\n";
+  out << "res_yaw,ankle_qt_l,ankle_qt_r,ankle_taut_l,ankle_taut_r\n";
   char buf[64];
   auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, "%.6g,", v);
@@ -355,8 +359,14 @@ void write_log_csv(const std::string& path, const std::vector<LogRow>& log) {
         std::snprintf(buf, sizeof buf, ",%.6g", v);
         out << buf;
       }
-    std::snprintf(buf, sizeof buf, ",%.6g\n", r.thoc_yaw_residual);
+    std::snprintf(buf, sizeof buf, ",%.6g", r.thoc_yaw_residual);
     out << buf;
+    for (const auto* a : {&r.ankle_q_true_rad, &r.ankle_tau_true_Nm})
+      for (double v : *a) {
+        std::snprintf(buf, sizeof buf, ",%.6g", v);
+        out << buf;
+      }
+    out << '\n';
   }
   if (!out) throw std::runtime_error(path + ": write failed");
 }

@@ -32,6 +32,8 @@ struct LogRow {
   std::array<double, 8> q_true_rad{};                  ///< ground truth joint positions (plant)
   std::array<double, 8> tau_true_Nm{};                 ///< ground truth actuator torques at the joints (plant)
   std::array<double, 8> spool_true{};                  ///< ground truth valve spool positions, -1..1 (plant)
+  std::array<double, 2> ankle_q_true_rad{};           ///< ground truth foot-pitch (ankle) angles, left, right (plant)
+  std::array<double, 2> ankle_tau_true_Nm{};           ///< ground truth foot-pitch motor torques (plant)
   std::array<bool, 2> stance{};
   std::array<double, 2> fz_est_N{};                    ///< estimator's normal force per foot
   std::array<Eigen::Vector3d, 2> p_WA{};               ///< contact (ankle) points from kinematics, W

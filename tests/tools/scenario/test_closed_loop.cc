@@ -151,6 +151,26 @@ TEST(ClosedLoop, LogCarriesThePlantsActuatorTorque) {
   }
   EXPECT_LT(yaw_sum / n, 10.0);
   EXPECT_GT(yaw_max, 1.0) << "res_yaw is not wired to THOC's yaw row";
+  // Truth foot-pitch angle (ankle_qt_*), checked against the contact geometry: while toe and heel
+  // both carry load the sole lies on the flat floor, so the sagittal chain base pitch + hip pitch
+  // + knee + ankle is ~0 (measured, seed 1: within 0.015 rad over ~3900 such rows per foot, the
+  // ankle itself spanning -0.75..-0.47 rad); ankle_taut_* is the motor's truth torque.
+  for (int f = 0; f < 2; ++f) {
+    int flat = 0;
+    double worst = 0.0, a_min = 1e9, a_max = -1e9, tau_ss = 0.0;
+    for (const LogRow& row : r.log) {
+      const double a = row.ankle_q_true_rad[f];
+      a_min = std::min(a_min, a), a_max = std::max(a_max, a);
+      tau_ss += row.ankle_tau_true_Nm[f] * row.ankle_tau_true_Nm[f];
+      if (row.fz_toe_true_N[f] < 50.0 || row.fz_heel_true_N[f] < 50.0) continue;
+      ++flat;
+      worst = std::max(worst, std::abs(row.truth.rpy_rad.y() + row.q_true_rad[4 * f + 2] + row.q_true_rad[4 * f + 3] + a));
+    }
+    EXPECT_GT(flat, 1000) << "foot " << f;
+    EXPECT_LT(worst, 0.03) << "foot " << f << ": ankle_qt_ does not close the sagittal chain of a flat foot";
+    EXPECT_GT(a_max - a_min, 0.1) << "foot " << f << ": the truth ankle angle hardly moves";
+    EXPECT_GT(std::sqrt(tau_ss / n), 0.1) << "foot " << f << ": no truth ankle torque";
+  }
   std::printf("THOC yaw row residual: mean %.2f, max %.2f rad/s^2\n", yaw_sum / n, yaw_max);
 }
 
