@@ -32,6 +32,8 @@ subtract_seal_friction: false
 swing_friction_compensation: 0.3401
 # share of a swing joint's flow-compensation velocity taken from the swing reference (the rest: measured); 0: measured only
 swing_flow_reference: 0.2219
+# share of a stance joint's flow-compensation velocity taken from the plan (the foot held still under the planned base twist; the rest: measured); 0: measured only
+stance_flow_reference: 0
 # s, a swing foot's yaw target leads the desired heading by the desired yaw rate times this; 0: the present desired heading
 swing_yaw_lead_s: 0.3276
 # share of mu g (the MPC's mu), per heading-frame axis, at which the tracked walking command may follow the operator's; 0: the command as given

@@ -155,6 +155,17 @@ struct ControllerSettings {
   /// (docs/controller.md "Swing tracking"): under the force loop alone the swing foot lagged its
   /// reference by 12-30 ms and dove onto the ground at ~1 m/s to catch up.
   double swing_flow_reference = 0.0;
+  /// Share (0..1) of a stance leg's joint velocity that the servo's flow compensation takes from
+  /// the plan (TorqueCommand::qd_ref_rad_s: the joint velocities that hold the stance foot still
+  /// under the planned base twist) instead of the measured motion; 0: measured only. Why and what
+  /// it costs (docs/results.md "Session 20: the stance legs' flow compensation"): the flow
+  /// compensation cancels the oil column's damping with the encoder velocity, one period late on
+  /// a robot whose encoders lag 1 ms more than the model's, and the servo chatters; from the plan
+  /// (1.0) the robot keeps stepping in place with 1 ms more latency on every sensor and walks with
+  /// it on the joint encoders, but the stiffer stance leg loses push recovery (case B under base
+  /// mass x0.85 and friction 0.45, about 40 % of the 1 m/s lateral and backward envelope). For a
+  /// robot whose encoder path is slower than it is meant to be, not for the defaults.
+  double stance_flow_reference = 0.0;
   /// s, >= 0: a swing foot's yaw target leads the desired heading by the desired yaw rate times
   /// this (psi_des + w_des lead), so that in a turn the foot lands turned toward where the heading
   /// will be during its stance instead of where it is; 0: the present desired heading (eq. 26).

@@ -131,6 +131,8 @@ std::vector<Binding> bind(ControllerSettings& s) {
             "fraction of the actuators' modelled seal friction added to a swing leg's force set-point (stance legs: the robot's servo_law.friction_compensation)"),
       field("swing_flow_reference", s.swing_flow_reference, closed(0, 1),
             "share of a swing joint's flow-compensation velocity taken from the swing reference (the rest: measured); 0: measured only"),
+      field("stance_flow_reference", s.stance_flow_reference, closed(0, 1),
+            "share of a stance joint's flow-compensation velocity taken from the plan (the foot held still under the planned base twist; the rest: measured); 0: measured only"),
       field("swing_yaw_lead_s", s.swing_yaw_lead_s, closed(0, 1),
             "s, a swing foot's yaw target leads the desired heading by the desired yaw rate times this; 0: the present desired heading"),
       field("command_accel_share", s.command_accel_share, closed(0, 1),

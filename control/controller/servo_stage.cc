@@ -57,9 +57,10 @@ const ActuatorCommand& ServoStage::update(const TorqueCommand& torque, const Sen
     in.qd_flow_rad_s = in.qd_rad_s;
     // Seal friction: a swing leg's torques are of the friction's size (controller_settings.h).
     const bool swinging = torque.valid && !torque.stance[j / kJointsPerLeg];
-    // A swing joint's valve opens (partly) for the reference motion (swing_flow_reference).
-    if (swinging && torque.qd_ref_valid[j / kJointsPerLeg]) {
-      const double share = settings_.swing_flow_reference;
+    // The valve opens (partly) for the reference motion: a swing joint's by swing_flow_reference,
+    // a stance joint's by stance_flow_reference (the foot at rest under the planned base motion).
+    if (torque.valid && torque.qd_ref_valid[j / kJointsPerLeg]) {
+      const double share = swinging ? settings_.swing_flow_reference : settings_.stance_flow_reference;
       in.qd_flow_rad_s = (1.0 - share) * in.qd_rad_s + share * torque.qd_ref_rad_s[j];
     }
     servo_[j].set_friction_compensation(swinging ? settings_.swing_friction_compensation

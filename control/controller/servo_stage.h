@@ -30,7 +30,8 @@ class ServoStage {
   /// One servo period. `torque` is the latest THOC output delivered to this tick; the joints of a
   /// leg it marks as swinging get settings.swing_friction_compensation, and their flow
   /// compensation runs settings.swing_flow_reference of the way to the leg's reference velocity
-  /// (torque.qd_ref_rad_s, where torque.qd_ref_valid). Real-time safe.
+  /// (torque.qd_ref_rad_s, where torque.qd_ref_valid); a stance leg's runs
+  /// settings.stance_flow_reference of the way to its reference. Real-time safe.
   const ActuatorCommand& update(const TorqueCommand& torque, const SensorFrame& s, const EstimatedState& est,
                                 double dt_s);
 

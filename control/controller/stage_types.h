@@ -80,10 +80,12 @@ struct TorqueCommand {
   std::array<double, thoc::kNumLevels> level_residual{};
   double yaw_residual = 0.0;  ///< THOC's base yaw row (between the swing foot and min torque), rad/s^2
   thoc::FootWrenches f_total = thoc::FootWrenches::Zero();
-  /// Joint velocities of each swing leg's reference (rad/s): the swing foot's reference velocity
-  /// and yaw rate (W) through the leg's contact Jacobian at the estimate, the base's motion
-  /// taken off; zero on stance legs and where qd_ref_valid is false (leg Jacobian near singular,
-  /// or swing_flow_reference 0: not computed).
+  /// Joint velocities of each leg's reference (rad/s), through the leg's contact Jacobian at the
+  /// estimate: a swing leg's move its foot at the swing reference's velocity and yaw rate (W), the
+  /// estimated base motion taken off; a stance leg's hold its foot still while the base moves at
+  /// the plan's twist (MpcPlan: v_des_W, the desired yaw rate, vz_des). Zero where qd_ref_valid is
+  /// false (leg Jacobian near singular, or swing_flow_reference / stance_flow_reference 0 for that
+  /// role: not computed).
   JointVector qd_ref_rad_s = JointVector::Zero();
   std::array<bool, kNumFeet> qd_ref_valid{};
   bool valid = false;

@@ -57,22 +57,31 @@ void WbcStage::jacobian_transpose(const thoc::ThocInput& in) {
   out_.thoc_status = 0;
 }
 
-void WbcStage::swing_joint_velocities() {
+void WbcStage::leg_joint_velocities(const MpcPlan& plan) {
+  // The base twist a stance leg's reference holds its foot still under, [w_WB_W; v_WB_W]: the plan's.
+  Eigen::Matrix<double, 6, 1> u_plan;
+  u_plan << plan.base.w_WB_W_des, plan.v_des_W.x(), plan.v_des_W.y(), plan.base.vz_des_mps;
   for (int f = 0; f < kNumFeet; ++f) {
     out_.qd_ref_rad_s.segment<kJointsPerLeg>(kJointsPerLeg * f).setZero();
     out_.qd_ref_valid[f] = false;
-    if (in_.stance[f] || !(settings_.swing_flow_reference > 0.0)) continue;  // no consumer: skip the solve
+    const double share = in_.stance[f] ? settings_.stance_flow_reference : settings_.swing_flow_reference;
+    if (!(share > 0.0)) continue;  // no consumer: skip the solve
     // [w_z; v_W] of the foot = J_base u_base + J_leg qd_leg (contact_jacobian's rows): the leg's
-    // share of the reference twist, solved for the leg's four joints.
+    // share of the foot's twist, solved for the leg's four joints.
     model::contact_jacobian(model_, data_, frame_[f], Jc_);
     const Eigen::Matrix4d J_leg = Jc_.block<4, kJointsPerLeg>(0, 6 + kJointsPerLeg * f);
     const Eigen::PartialPivLU<Eigen::Matrix4d> lu(J_leg);
     // Near a singular leg (knee straight, hip roll and yaw axes aligned) the solve amplifies the
     // reference: no reference then (the servo keeps the measured motion).
     if (!(std::abs(lu.determinant()) > kMinLegJacobianDeterminant)) continue;
-    const thoc::SwingReference& r = in_.swing[f];
-    Eigen::Vector4d twist(r.yaw_rate_des_radps, r.v_W_des.x(), r.v_W_des.y(), r.v_W_des.z());
-    twist.noalias() -= Jc_.block<4, 6>(0, 0) * u_.head<6>();
+    Eigen::Vector4d twist;
+    if (in_.stance[f]) {
+      twist.noalias() = -Jc_.block<4, 6>(0, 0) * u_plan;  // the foot at rest under the planned base motion
+    } else {
+      const thoc::SwingReference& r = in_.swing[f];
+      twist << r.yaw_rate_des_radps, r.v_W_des.x(), r.v_W_des.y(), r.v_W_des.z();
+      twist.noalias() -= Jc_.block<4, 6>(0, 0) * u_.head<6>();
+    }
     const Eigen::Vector4d qd = lu.solve(twist);
     if (!qd.allFinite()) continue;
     out_.qd_ref_rad_s.segment<kJointsPerLeg>(kJointsPerLeg * f) = qd;
@@ -156,7 +165,7 @@ const TorqueCommand& WbcStage::update(const EstimatedState& est, const MpcPlan& 
     set_swing_reference(f, gait::landing_reference(settings_.landing, p, v, est.z_sole_low_W_m[f] - z_land_target_W_m_[f]));
   }
 
-  swing_joint_velocities();
+  leg_joint_velocities(plan);
 
   out_.t_s = est.t_s;
   out_.stance = in_.stance;

@@ -142,9 +142,9 @@ TEST(ServoStage, SwingFrictionCompensationActsOnSwingLegsOnly) {
 // (1 - share) qd + share qd_ref; stance legs and a leg without a reference feed the measured qd.
 // With command_delay_ticks 0 the stage runs the law on the measured state, so each joint's spool
 // must equal a fresh law's on that state with that flow velocity.
-TEST(ServoStage, SwingFlowReferenceBlendsTheFlowVelocityOnSwingLegs) {
-  Fixture x;  // left swings, right stands
-  x.settings.swing_flow_reference = 0.75;
+// Every joint at q 0.2 rad, qd 0.3 rad/s, p_A / p_B 8 / 9 MPa, 20 N m asked, reference velocity
+// -1.5 + 0.5 j rad/s (the flow-reference tests' state).
+void set_flow_reference_state(Fixture& x) {
   for (int j = 0; j < kNumJoints; ++j) {
     x.s.q_rad[j] = 0.2;
     x.s.qd_rad_s[j] = 0.3;
@@ -153,6 +153,12 @@ TEST(ServoStage, SwingFlowReferenceBlendsTheFlowVelocityOnSwingLegs) {
     x.torque.tau_Nm[j] = 20.0;
     x.torque.qd_ref_rad_s[j] = -1.5 + 0.5 * j;
   }
+}
+
+TEST(ServoStage, SwingFlowReferenceBlendsTheFlowVelocityOnSwingLegs) {
+  Fixture x;  // left swings, right stands
+  x.settings.swing_flow_reference = 0.75;
+  set_flow_reference_state(x);
   const auto expected_spool = [&](int j, double qd_flow) {
     hydraulics::HydraulicServoLaw law(x.robot.actuators[j], x.robot.servo_law[j]);
     return law.update({20.0, 0.2, 0.3, 8.0e6, 9.0e6, qd_flow}, 1e-3).spool;
@@ -170,6 +176,26 @@ TEST(ServoStage, SwingFlowReferenceBlendsTheFlowVelocityOnSwingLegs) {
     if (valid) {
       EXPECT_GT(std::abs(a.spool[0] - expected_spool(0, 0.3)), 1e-3);  // the blend changes the command
     }
+  }
+}
+
+// stance_flow_reference: the standing leg's flow velocity blends toward its reference (the foot
+// at rest under the plan), by its own share; the swing leg's by swing_flow_reference.
+TEST(ServoStage, StanceFlowReferenceBlendsTheFlowVelocityOnStanceLegs) {
+  Fixture x;  // left swings, right stands
+  x.settings.swing_flow_reference = 0.75;
+  x.settings.stance_flow_reference = 0.4;
+  set_flow_reference_state(x);
+  x.torque.qd_ref_valid = {true, true};
+  ServoStage servo(x.robot, x.settings, 0);
+  const ActuatorCommand& a = servo.update(x.torque, x.s, x.est, 1e-3);
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double share = j < kJointsPerLeg ? 0.75 : 0.4;
+    const double qd_flow = (1.0 - share) * 0.3 + share * x.torque.qd_ref_rad_s[j];
+    hydraulics::HydraulicServoLaw law(x.robot.actuators[j], x.robot.servo_law[j]);
+    const double expected = law.update({20.0, 0.2, 0.3, 8.0e6, 9.0e6, qd_flow}, 1e-3).spool;
+    ASSERT_LT(std::abs(a.spool[j]), 0.9) << j;  // not saturated
+    EXPECT_NEAR(a.spool[j], expected, 1e-12) << "joint " << j;
   }
 }
 

@@ -1,6 +1,8 @@
-// WbcStage's swing joint-velocity reference (TorqueCommand::qd_ref_rad_s, the servo's flow
-// reference with swing_flow_reference): moving the base with the estimate's twist and the swing
-// leg's joints with qd_ref must move the foot at the swing reference's velocity and yaw rate.
+// WbcStage's joint-velocity references (TorqueCommand::qd_ref_rad_s, the servo's flow reference
+// with swing_flow_reference / stance_flow_reference): moving the base with the estimate's twist
+// and the swing leg's joints with qd_ref must move the foot at the swing reference's velocity and
+// yaw rate; moving the base with the plan's twist and the stance leg's joints with theirs must
+// leave the stance foot at rest.
 // Checked by central differences of the foot frame's pose (forward kinematics only, not the
 // Jacobian the stage solved with), without a malloc-level allocation; a straight leg, or the
 // option off (swing_flow_reference 0), gives no reference. Also the swing foot's yaw target
@@ -61,12 +63,7 @@ class WbcSwingVelocity : public ::testing::Test {
   SwingRun run(const EstimatedState& est, const ControllerSettings& settings) const {
     WbcStage wbc(model_, settings);
     wbc.reset();
-    MpcPlan plan;
-    plan.foothold_W = {Eigen::Vector3d(0.35, 0.1, 0.0), Eigen::Vector3d(0.1, -0.15, 0.0)};
-    plan.base.z_des_m = 0.75;
-    plan.base.w_WB_W_des = {0.0, 0.0, 0.4};
-    plan.yaw_des_rad = 0.3;
-    plan.valid = true;
+    MpcPlan plan = plan_;
     const MotionCommand cmd;  // walk
     SwingRun r;
     for (int k = 0; k < 19; ++k) wbc.update(est, plan, cmd, 0.002);
@@ -82,19 +79,35 @@ class WbcSwingVelocity : public ::testing::Test {
     return r;
   }
 
-  /// Left foot frame pose with the base and the joints moved h along (w, v, qd).
-  Eigen::Isometry3d foot_pose(const EstimatedState& est, const JointVector& qd, double h) const {
+  /// Foot f's frame pose with the base moved h along (w_W, v_W) and the joints h along qd.
+  Eigen::Isometry3d foot_pose(const EstimatedState& est, const Eigen::Vector3d& w_W, const Eigen::Vector3d& v_W,
+                              const JointVector& qd, double h, int f) const {
     EstimatedState e = est;
-    e.base.p_WB += h * est.base.v_WB_W;
-    const Eigen::Vector3d wh = h * est.base.w_WB_W;
+    e.base.p_WB += h * v_W;
+    const Eigen::Vector3d wh = h * w_W;
     e.base.quat_WB = Eigen::Quaterniond(Eigen::AngleAxisd(wh.norm(), wh.normalized())) * est.base.quat_WB;
     e.q_rad += h * qd;
     Eigen::VectorXd q(model_.nq), u(model_.nv);
     model_state_from_estimate(e, q, u);
     model::Data data(model_);
     model::forward_kinematics(model_, data, q, u);
-    return model::frame_pose(model_, data, model_.frame_id(kContactFrames[0]));
+    return model::frame_pose(model_, data, model_.frame_id(kContactFrames[f]));
   }
+  /// Left foot frame pose with the base at the estimate's twist and the joints moved h along qd.
+  Eigen::Isometry3d foot_pose(const EstimatedState& est, const JointVector& qd, double h) const {
+    return foot_pose(est, est.base.w_WB_W, est.base.v_WB_W, qd, h, 0);
+  }
+
+  MpcPlan plan_ = [] {
+    MpcPlan plan;
+    plan.foothold_W = {Eigen::Vector3d(0.35, 0.1, 0.0), Eigen::Vector3d(0.1, -0.15, 0.0)};
+    plan.base.z_des_m = 0.75;
+    plan.base.w_WB_W_des = {0.0, 0.0, 0.4};
+    plan.v_des_W = {1.0, 0.2, 0.0};
+    plan.yaw_des_rad = 0.3;
+    plan.valid = true;
+    return plan;
+  }();
 };
 
 TEST_F(WbcSwingVelocity, JointVelocityReferenceMovesTheFootAtTheSwingReference) {
@@ -116,6 +129,35 @@ TEST_F(WbcSwingVelocity, JointVelocityReferenceMovesTheFootAtTheSwingReference) 
   const double w_z = dR.angle() * dR.axis().z() / (2.0 * h);
   EXPECT_NEAR((v - r.ref.v_W_des).norm(), 0.0, 1e-5) << v.transpose() << " vs " << r.ref.v_W_des.transpose();
   EXPECT_NEAR(w_z, r.ref.yaw_rate_des_radps, 1e-5);
+}
+
+// stance_flow_reference: the stance leg's joint velocities, with the base moving at the *plan's*
+// twist (v_des_W, the desired yaw rate; not the estimate's), leave its foot at rest.
+TEST_F(WbcSwingVelocity, StanceReferenceHoldsTheFootStillUnderThePlannedBaseMotion) {
+  const EstimatedState est = moving_estimate(0.8);
+  ControllerSettings settings;
+  settings.swing_flow_reference = 0.0;
+  settings.stance_flow_reference = 1.0;
+  const SwingRun r = run(est, settings);
+  ASSERT_TRUE(r.out.stance[1]);
+  ASSERT_TRUE(r.out.qd_ref_valid[1]);
+  EXPECT_FALSE(r.out.qd_ref_valid[0]);  // the swing leg: swing_flow_reference 0
+  EXPECT_EQ(r.allocations, 0u);
+  JointVector qd = JointVector::Zero();
+  qd.tail<kJointsPerLeg>() = r.out.qd_ref_rad_s.tail<kJointsPerLeg>();
+  ASSERT_GT(qd.norm(), 1.0);  // the base's planned 1 m/s is not nothing for the leg
+  const Eigen::Vector3d w = plan_.base.w_WB_W_des, v(plan_.v_des_W.x(), plan_.v_des_W.y(), plan_.base.vz_des_mps);
+  const double h = 1e-6;
+  const Eigen::Isometry3d plus = foot_pose(est, w, v, qd, h, 1), minus = foot_pose(est, w, v, qd, -h, 1);
+  const Eigen::Vector3d v_foot = (plus.translation() - minus.translation()) / (2.0 * h);
+  const Eigen::AngleAxisd dR(plus.linear() * minus.linear().transpose());
+  EXPECT_NEAR(v_foot.norm(), 0.0, 1e-5) << v_foot.transpose();
+  EXPECT_NEAR(dR.angle() * dR.axis().z() / (2.0 * h), 0.0, 1e-5);
+  // With the estimate's twist instead (1.2, 0.1, 0.02 m/s) the same joint motion moves the foot.
+  const Eigen::Vector3d v_est =
+      (foot_pose(est, est.base.w_WB_W, est.base.v_WB_W, qd, h, 1).translation() -
+       foot_pose(est, est.base.w_WB_W, est.base.v_WB_W, qd, -h, 1).translation()) / (2.0 * h);
+  EXPECT_GT(v_est.norm(), 0.1);
 }
 
 TEST_F(WbcSwingVelocity, NoReferenceWhileTheServoDoesNotUseIt) {

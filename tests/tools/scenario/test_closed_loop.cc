@@ -11,6 +11,7 @@
 #include "control/robot/load_robot_config.h"
 #include "sim_plant/plant/plant_sim.h"
 #include "tests/support/alloc_counter.h"
+#include "tests/support/file_text.h"
 #include "tests/support/test_paths.h"
 #include "tools/scenario/sil_run.h"
 
@@ -181,6 +182,43 @@ TEST(ClosedLoop, WalksAtOneMetrePerSecondHydraulicKalmanFilter) {
   EXPECT_GE(r.metrics.max_tracked_speed_mps, 0.95);    // measured 1.00 (the whole command)
   EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 1.0, 0.1); // 1.00-1.01 (seeds 1-10)
   EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);
+}
+
+// stance_flow_reference (controller_settings.h): on a robot whose joint encoders lag 1 ms more
+// than the model's (robot YAML sensors.joint_encoder.latency_s 0.001, the plant's only
+// difference: the controller does not read sensor latencies), the stance legs' flow from the plan
+// walks the 1 m/s scenario, where the defaults fall (the servo's flow compensation on a late
+// encoder velocity, docs/results.md "Session 20"). Measured, seeds 1 / 2 / 3 / 101 / 102: no fall,
+// last 2 s 1.08 / 1.03 / 1.07 / 1.06 / 1.11 m/s, height 0.726-0.771 m; the defaults fall at
+// 1.2-2.1 s on every one. If the defaults ever walk here, the contrast has done its job: drop it.
+TEST(ClosedLoop, StanceFlowFromThePlanWalksWithSlowerJointEncoders) {
+  const std::string robot_text = test::read_text(test::source_path("config/robot/strider.yaml"));
+  const std::string encoder = "joint_encoder: {counts_per_rev: 524288, rate_Hz: 1000.0, latency_s: 0.0}";
+  const std::string urdf = "urdf: strider.urdf";
+  const auto e = robot_text.find(encoder), u = robot_text.find(urdf);
+  ASSERT_NE(e, std::string::npos) << "config/robot/strider.yaml: the joint encoder line changed; update the test";
+  ASSERT_NE(u, std::string::npos) << "config/robot/strider.yaml: the urdf line changed; update the test";
+  std::string slow = robot_text;
+  slow.replace(e, encoder.size(), "joint_encoder: {counts_per_rev: 524288, rate_Hz: 1000.0, latency_s: 0.001}");
+  slow.replace(slow.find(urdf), urdf.size(), "urdf: " + test::source_path("config/robot/strider.urdf"));
+  const std::string path = ::testing::TempDir() + "/strider_slow_encoders.yaml";
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  ASSERT_NE(f, nullptr) << path;
+  std::fputs(slow.c_str(), f);
+  std::fclose(f);
+  const Scenario sc = load_scenario(test::source_path("config/scenarios/walk_1mps.yaml"));
+  SilOptions o = options();
+  o.robot_yaml = path;
+  const SilResult defaults = run_sil(sc, o);
+  EXPECT_TRUE(defaults.metrics.fell) << "the defaults walk with 1 ms slower encoders: see the comment above";
+  o.controller.stance_flow_reference = 1.0;
+  const SilResult r = run_sil(sc, o);
+  EXPECT_FALSE(r.metrics.fell) << "fell at " << r.metrics.fall_time_s.value_or(-1.0);
+  EXPECT_NEAR(r.metrics.vx_mean_last2s_mps, 1.0, 0.15);
+  EXPECT_NEAR(r.metrics.height_mean_m, 0.75, 0.02);
+  std::printf("1 ms slower encoders: defaults %s, stance flow from the plan: last 2 s %.3f m/s, height %.3f m\n",
+              defaults.metrics.fell ? "fell" : "walked", r.metrics.vx_mean_last2s_mps, r.metrics.height_mean_m);
+  std::remove(path.c_str());
 }
 
 // Paper case A shortened to 1.5 m/s (config/scenarios/paper_case_a_short.yaml), asserting the
