@@ -173,10 +173,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   const Metrics& m = res.metrics;
-  std::fprintf(stderr, "\n%s: %s after %.2f s (wall %.1f s), max tracked %.2f m/s, vx last 2 s %.2f m/s, "
-               "height %.3f m [%.3f, %.3f]\n",
-               sc.name.c_str(), m.fell ? "FELL" : "ok", m.duration_s, res.wall_s, m.max_tracked_speed_mps,
-               m.vx_mean_last2s_mps, m.height_mean_m, m.height_min_m, m.height_max_m);
+  // A fall names the fall's time (report.json fall_time_s), then when the run stopped.
+  char outcome[96];
+  if (m.fell)
+    std::snprintf(outcome, sizeof outcome, "FELL at %.2f s, run stopped at %.2f s", m.fall_time_s.value_or(m.duration_s),
+                  m.duration_s);
+  else
+    std::snprintf(outcome, sizeof outcome, "ok after %.2f s", m.duration_s);
+  std::fprintf(stderr, "\n%s: %s (wall %.1f s), max tracked %.2f m/s, vx last 2 s %.2f m/s, height %.3f m [%.3f, %.3f]\n",
+               sc.name.c_str(), outcome, res.wall_s, m.max_tracked_speed_mps, m.vx_mean_last2s_mps, m.height_mean_m,
+               m.height_min_m, m.height_max_m);
   if (plots) {
     const char* script_env = std::getenv("STRIDER_PLOT_SCRIPT");
     const std::string script = script_env ? script_env : std::string(STRIDER_SOURCE_DIR) + "/tools/plot/plot_run.py";
