@@ -163,7 +163,7 @@ struct ControllerSettings {
   /// a robot whose encoders lag 1 ms more than the model's, and the servo chatters; from the plan
   /// (1.0) the robot keeps stepping in place with 1 ms more latency on every sensor and walks with
   /// it on the joint encoders, but the stiffer stance leg loses push recovery (case B under base
-  /// mass x0.85 and friction 0.45, about 40 % of the 1 m/s lateral and backward envelope). For a
+  /// mass x0.85 and friction 0.45; at 0.6, 15-55 % of the 1 m/s lateral and backward envelope). For a
   /// robot whose encoder path is slower than it is meant to be, not for the defaults.
   double stance_flow_reference = 0.0;
   /// s, >= 0: a swing foot's yaw target leads the desired heading by the desired yaw rate times

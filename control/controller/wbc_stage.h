@@ -39,9 +39,8 @@ class WbcStage {
   void jacobian_transpose(const thoc::ThocInput& in);
   /// TorqueCommand::qd_ref_rad_s (stage_types.h) of every leg whose role's share is above 0
   /// (stance: settings.stance_flow_reference, with `plan`'s base twist; swing, in_.stance false:
-  /// settings.swing_flow_reference, from
-  /// in_.swing), with the model at the estimate (after compute_all); none for a role whose share
-  /// is 0 (the servo's only use of it).
+  /// settings.swing_flow_reference, from in_.swing), with the model at the estimate (after
+  /// compute_all); none for a role whose share is 0 (the servo's only use of it).
   void leg_joint_velocities(const MpcPlan& plan);
   /// |det| (m^3: three rows of m/s per rad/s, the yaw row unitless) of a leg's 4 x 4 contact
   /// Jacobian below which leg_joint_velocities counts the leg as singular.
