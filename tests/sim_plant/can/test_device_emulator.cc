@@ -97,6 +97,12 @@ class EmulatorLockstep : public ::testing::Test {
     }
     return out;
   }
+  /// Wall seconds one await_commands(timeout_ns) took; its result in *current.
+  double timed_await_s(int64_t timeout_ns, bool* current) {
+    const auto t0 = std::chrono::steady_clock::now();
+    *current = emu_->await_commands(t_s_, timeout_ns);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
   // Cycles 1 and 2 stepped (command 1 in time, spool 0.1), SYNC 3 seen on every bus, the
   // command answering SYNC 2 not sent.
   void ready_for_cycle_3_without_command_2() {
@@ -186,9 +192,9 @@ TEST_F(EmulatorLockstep, WaitEndsWhenTheControllerMovesOn) {
   if (HasFatalFailure()) return;
   sync(4);
   sync(5);
-  const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_FALSE(emu_->await_commands(t_s_, 5'000'000'000));
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
+  bool current = true;
+  EXPECT_LT(timed_await_s(5'000'000'000, &current), 2.0);
+  EXPECT_FALSE(current);
 }
 
 // A command that never comes (the controller killed between SYNC and command): the wait ends
@@ -198,9 +204,9 @@ TEST_F(EmulatorLockstep, MissingCommandWaitIsBounded) {
   if (HasFatalFailure()) return;
   imu_feedback_counters(50);
   sync(4);
-  const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_FALSE(emu_->await_commands(t_s_, 100'000'000));
-  const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  bool current = true;
+  const double waited_s = timed_await_s(100'000'000, &current);
+  EXPECT_FALSE(current);
   EXPECT_GE(waited_s, 0.1);
   EXPECT_LT(waited_s, 2.0);
   EXPECT_NEAR(emu_->commands().spool[kLeftKnee], 0.1, kSpoolLsb) << "the last command received stays";
